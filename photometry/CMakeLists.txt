@@ -1,0 +1,4 @@
+candela_library(photometry
+  SOURCES photometry.cpp
+  PUBLIC_DEPS candela::spectral
+)

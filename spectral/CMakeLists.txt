@@ -1,0 +1,19 @@
+candela_library(spectral
+  SOURCES
+    blackbody.cpp
+    cct.cpp
+    cie_data.cpp
+    cie_illuminants.cpp
+    cie_observer.cpp
+    colorimetry.cpp
+    line_spectrum.cpp
+    rgb_color_space.cpp
+    sampled_wavelengths.cpp
+    spectral_integration.cpp
+    spectrum.cpp
+    tabulated_spectrum.cpp
+)
+# rgb_to_spectrum.cpp is added when present (work in progress elsewhere).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rgb_to_spectrum.cpp)
+  target_sources(spectral PRIVATE rgb_to_spectrum.cpp)
+endif()
