@@ -1,0 +1,65 @@
+#pragma once
+// The interface every light implements, shared by the path tracer (next-event
+// estimation: sample_li / pdf_li), by BSDF-sampled paths that hit an emitter
+// (emitted radiance and pdf_li for MIS), by probes, and by the photon mapper
+// (emission sampling: sample_le with its position and direction pdfs).
+//
+// Every spectrum a light returns is absolute: radiance in W m^-2 sr^-1 nm^-1
+// (or, for a delta light, the radiance-equivalent of its intensity / d^2).
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <optional>
+#include <string>
+
+#include "photometry/units.h"
+#include "spectral/sampled_spectrum.h"
+#include "spectral/sampled_wavelengths.h"
+
+namespace candela {
+
+// The receiving point of next-event estimation.
+struct LightSampleContext {
+  glm::vec3 p{0.0f};
+  glm::vec3 n{0.0f};  // surface (or probe) normal; zero when there is none
+};
+
+// A direction toward a light with the radiance arriving along it.
+struct LightLiSample {
+  SampledSpectrum radiance;   // L arriving at p from wi (delta lights: I / d^2)
+  glm::vec3 wi{0.0f};         // unit, from p toward the light
+  glm::vec3 p_light{0.0f};    // the point sampled on the light (for the shadow ray)
+  float distance = 0.0f;      // |p_light - p|; infinity for lights at infinity
+  float pdf = 0.0f;           // solid-angle pdf of wi (delta lights: 1)
+  bool delta = false;         // a point or directional light: no MIS with BSDF sampling
+};
+
+// A ray leaving a light, for photon emission.
+struct LightLeSample {
+  glm::vec3 origin{0.0f};
+  glm::vec3 direction{0.0f};
+  glm::vec3 normal{0.0f};     // at origin, zero for point lights
+  SampledSpectrum radiance;   // emitted radiance (point lights: intensity) along direction
+  float pdf_position = 0.0f;  // area density of origin (1 for a point light)
+  float pdf_direction = 0.0f; // solid-angle density of direction
+};
+
+class Light {
+ public:
+  virtual ~Light() = default;
+
+  virtual std::optional<LightLiSample> sample_li(const LightSampleContext& ctx, const glm::vec2& u,
+                                                 const SampledWavelengths& lambda) const = 0;
+  virtual std::optional<LightLeSample> sample_le(const glm::vec2& u_position, const glm::vec2& u_direction,
+                                                 const SampledWavelengths& lambda) const = 0;
+
+  // Radiant power over the transported range, W: the weight of power-proportional light selection.
+  virtual double radiant_power() const = 0;
+  // Luminous flux from the definition, lm (reported by `candela info`).
+  virtual LuminousFlux luminous_flux() const = 0;
+
+  virtual bool is_delta() const = 0;
+  virtual std::string describe() const = 0;
+};
+
+}  // namespace candela

@@ -1,0 +1,58 @@
+#include "lights/point_light.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+#include <sstream>
+
+#include "materials/hemisphere_sampling.h"
+#include "photometry/photometry.h"
+#include "spectral/spectral_integration.h"
+
+namespace candela {
+
+PointLight::PointLight(glm::vec3 position, Spectrum intensity)
+    : position_(position), intensity_(std::move(intensity)) {}
+
+std::optional<LightLiSample> PointLight::sample_li(const LightSampleContext& ctx, const glm::vec2&,
+                                                   const SampledWavelengths& lambda) const {
+  const glm::vec3 d = position_ - ctx.p;
+  const float d2 = glm::dot(d, d);
+  if (!(d2 > 0.0f)) return std::nullopt;
+  LightLiSample s;
+  s.distance = std::sqrt(d2);
+  s.wi = d / s.distance;
+  s.p_light = position_;
+  s.pdf = 1.0f;
+  s.delta = true;
+  s.radiance = intensity_.sample(lambda) / d2;
+  return s;
+}
+
+std::optional<LightLeSample> PointLight::sample_le(const glm::vec2&, const glm::vec2& u_direction,
+                                                   const SampledWavelengths& lambda) const {
+  LightLeSample s;
+  s.origin = position_;
+  s.direction = sample_uniform_sphere(u_direction);
+  s.radiance = intensity_.sample(lambda);
+  s.pdf_position = 1.0f;
+  s.pdf_direction = uniform_sphere_pdf();
+  return s;
+}
+
+double PointLight::radiant_power() const {
+  return 4.0 * std::numbers::pi * integrate(intensity_, kLambdaMin, kLambdaMax);
+}
+
+LuminousFlux PointLight::luminous_flux() const {
+  return {4.0 * std::numbers::pi * luminous_intensity(intensity_).value};
+}
+
+std::string PointLight::describe() const {
+  std::ostringstream s;
+  s << "point light at (" << position_.x << ", " << position_.y << ", " << position_.z << "), "
+    << luminous_intensity(intensity_).value << " cd";
+  return s.str();
+}
+
+}  // namespace candela

@@ -1,0 +1,92 @@
+#include "lights/uniform_environment.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "materials/hemisphere_sampling.h"
+#include "photometry/photometry.h"
+#include "spectral/spectral_integration.h"
+
+namespace candela {
+namespace {
+
+// An orthonormal basis around a unit n (Duff et al. 2017).
+void basis(const glm::vec3& n, glm::vec3& t, glm::vec3& b) {
+  const float sign = std::copysign(1.0f, n.z);
+  const float a = -1.0f / (sign + n.z);
+  const float c = n.x * n.y * a;
+  t = {1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x};
+  b = {c, sign + n.y * n.y * a, -n.y};
+}
+
+bool has_normal(const LightSampleContext& ctx) { return glm::dot(ctx.n, ctx.n) > 0.0f; }
+
+}  // namespace
+
+UniformEnvironment::UniformEnvironment(Spectrum radiance, glm::vec3 scene_centre, float scene_radius)
+    : radiance_(std::move(radiance)), centre_(scene_centre), radius_(scene_radius > 0.0f ? scene_radius : 1.0f) {}
+
+std::optional<LightLiSample> UniformEnvironment::sample_li(const LightSampleContext& ctx, const glm::vec2& u,
+                                                           const SampledWavelengths& lambda) const {
+  LightLiSample s;
+  if (has_normal(ctx)) {
+    const glm::vec3 local = sample_cosine_hemisphere(u);
+    glm::vec3 t, b;
+    basis(ctx.n, t, b);
+    s.wi = glm::normalize(local.x * t + local.y * b + local.z * ctx.n);
+    s.pdf = cosine_hemisphere_pdf(local.z);
+  } else {
+    s.wi = sample_uniform_sphere(u);
+    s.pdf = uniform_sphere_pdf();
+  }
+  if (!(s.pdf > 0.0f)) return std::nullopt;
+  s.distance = std::numeric_limits<float>::infinity();
+  s.p_light = ctx.p + s.wi * (2.0f * radius_ + glm::length(ctx.p - centre_));
+  s.radiance = radiance_.sample(lambda);
+  return s;
+}
+
+float UniformEnvironment::pdf_li(const LightSampleContext& ctx, const glm::vec3& wi) const {
+  if (has_normal(ctx)) return cosine_hemisphere_pdf(glm::dot(wi, ctx.n));
+  return uniform_sphere_pdf();
+}
+
+std::optional<LightLeSample> UniformEnvironment::sample_le(const glm::vec2& u_position, const glm::vec2& u_direction,
+                                                           const SampledWavelengths& lambda) const {
+  // Direction uniform over the sphere; origin uniform on the disk of the
+  // scene's bounding sphere perpendicular to it, one radius outside.
+  LightLeSample s;
+  const glm::vec3 w = -sample_uniform_sphere(u_direction);  // travel direction
+  glm::vec3 t, b;
+  basis(w, t, b);
+  const glm::vec2 d = sample_concentric_disk(u_position) * radius_;
+  s.origin = centre_ - w * radius_ + d.x * t + d.y * b;
+  s.direction = w;
+  s.normal = w;
+  s.radiance = radiance_.sample(lambda);
+  s.pdf_position = 1.0f / (std::numbers::pi_v<float> * radius_ * radius_);
+  s.pdf_direction = uniform_sphere_pdf();
+  return s;
+}
+
+double UniformEnvironment::radiant_power() const {
+  // Power entering the bounding sphere: pi L (per unit area) times its cross-section, over all directions.
+  const double r = radius_;
+  return std::numbers::pi * std::numbers::pi * r * r * integrate(radiance_, kLambdaMin, kLambdaMax);
+}
+
+LuminousFlux UniformEnvironment::luminous_flux() const {
+  const double r = radius_;
+  return {std::numbers::pi * std::numbers::pi * r * r * luminance(radiance_).value};
+}
+
+std::string UniformEnvironment::describe() const {
+  std::ostringstream s;
+  s << "uniform environment, " << luminance(radiance_).value << " cd/m2";
+  return s.str();
+}
+
+}  // namespace candela

@@ -1,0 +1,37 @@
+#pragma once
+// A uniform environment: radiance L(lambda) arriving from every direction at
+// infinity. A horizontal unoccluded plane under it receives E = pi L.
+
+#include "lights/light.h"
+#include "spectral/spectrum.h"
+
+namespace candela {
+
+class UniformEnvironment final : public Light {
+ public:
+  // scene_centre and scene_radius bound the scene (for emission sampling and power).
+  UniformEnvironment(Spectrum radiance, glm::vec3 scene_centre, float scene_radius);
+
+  // With a normal in ctx, cosine-weighted about it (exact importance sampling
+  // of the irradiance integral); without, uniform over the sphere.
+  std::optional<LightLiSample> sample_li(const LightSampleContext& ctx, const glm::vec2& u,
+                                         const SampledWavelengths& lambda) const override;
+  // The solid-angle pdf sample_li has for direction wi.
+  float pdf_li(const LightSampleContext& ctx, const glm::vec3& wi) const;
+  // Radiance arriving from direction -w (the same for every w).
+  SampledSpectrum radiance(const SampledWavelengths& lambda) const { return radiance_.sample(lambda); }
+
+  std::optional<LightLeSample> sample_le(const glm::vec2& u_position, const glm::vec2& u_direction,
+                                         const SampledWavelengths& lambda) const override;
+  double radiant_power() const override;
+  LuminousFlux luminous_flux() const override;
+  bool is_delta() const override { return false; }
+  std::string describe() const override;
+
+ private:
+  Spectrum radiance_;
+  glm::vec3 centre_;
+  float radius_;
+};
+
+}  // namespace candela

@@ -1,0 +1,4 @@
+candela_library(materials
+  SOURCES hemisphere_sampling.cpp lambert.cpp mirror.cpp reflectance_check.cpp
+  PUBLIC_DEPS candela::spectral glm::glm
+)
