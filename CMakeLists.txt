@@ -32,7 +32,11 @@ configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/candela/versio
 
 # Dependencies point one way: spectral <- photometry <- the rest <- app.
 set(CANDELA_LIBRARIES spectral photometry geometry materials lights integrators imaging scenes)
+set(CANDELA_SKIP_LIBRARIES "" CACHE STRING "Library folders to leave out of the build (development aid)")
 foreach(dir IN LISTS CANDELA_LIBRARIES)
+  if(dir IN_LIST CANDELA_SKIP_LIBRARIES)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,0 +1,58 @@
+#pragma once
+// Accumulates path samples per pixel: XYZ in absolute units (Y in cd/m^2,
+// X and Z on the same K_m scale), the variance of Y (for error bars), and
+// optionally spectral radiance binned over wavelength. Box pixel filter: a
+// pixel's value is the mean of its samples. Sums are in double.
+//
+// Thread safety: each pixel is written by one thread at a time (tiles).
+
+#include <cstdint>
+#include <vector>
+
+#include "spectral/sampled_spectrum.h"
+#include "spectral/sampled_wavelengths.h"
+
+namespace candela {
+
+struct SpectralBins {
+  double start_nm = 380.0, end_nm = 780.0, step_nm = 10.0;
+  int count() const;
+  double centre(int i) const { return start_nm + (i + 0.5) * step_nm; }
+};
+
+class Film {
+ public:
+  Film(int width, int height, const SpectralBins* bins);
+
+  // One path's radiance at its wavelengths, W m^-2 sr^-1 nm^-1.
+  void add_sample(int x, int y, const SampledSpectrum& radiance, const SampledWavelengths& lambda);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  bool has_spectral() const { return bins_.count() > 0 && spectral_enabled_; }
+  const SpectralBins& bins() const { return bins_; }
+
+  std::uint64_t samples(int x, int y) const { return pixels_[index(x, y)].n; }
+  // Mean X, Y, Z of a pixel (Y in cd/m^2).
+  void xyz(int x, int y, double out[3]) const;
+  // Standard error of the pixel's Y (cd/m^2).
+  double y_standard_error(int x, int y) const;
+  // Mean spectral radiance of bin b, W m^-2 sr^-1 nm^-1.
+  double spectral(int x, int y, int b) const;
+
+ private:
+  struct Pixel {
+    double sum[3] = {0, 0, 0};
+    double sum_y2 = 0.0;
+    std::uint64_t n = 0;
+  };
+  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width_ + x; }
+
+  int width_, height_;
+  SpectralBins bins_;
+  bool spectral_enabled_ = false;
+  std::vector<Pixel> pixels_;
+  std::vector<double> spectral_;  // bins per pixel
+};
+
+}  // namespace candela

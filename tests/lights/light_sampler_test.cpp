@@ -1,0 +1,59 @@
+#include "lights/light_sampler.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "lights/point_light.h"
+#include "lights/uniform_environment.h"
+#include "photometry/photometry.h"
+#include "spectral/blackbody.h"
+#include "support/test_random.h"
+
+namespace candela {
+namespace {
+
+TEST(PointLight, InverseSquareAndFlux) {
+  const Spectrum intensity = scale_to_photometric(blackbody_spectrum(2856.0), 1000.0);  // 1000 cd
+  const PointLight light({0, 2, 0}, intensity);
+  EXPECT_NEAR(light.luminous_flux().value, 4.0 * std::numbers::pi * 1000.0, 1e-6);
+  const auto lambda = SampledWavelengths::sample_visible(0.3);
+  const auto s = light.sample_li({{0, 0, 0}, {0, 1, 0}}, {0.5f, 0.5f}, lambda);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_TRUE(s->delta);
+  EXPECT_FLOAT_EQ(s->distance, 2.0f);
+  EXPECT_NEAR(s->wi.y, 1.0f, 1e-6f);
+  const auto i = intensity.sample(lambda);
+  for (int k = 0; k < SampledSpectrum::kSize; ++k) EXPECT_NEAR(s->radiance[k], i[k] / 4.0f, 1e-6f * i[k]);
+}
+
+TEST(UniformEnvironment, CosineSamplingGivesExactIrradiance) {
+  // E = integral L cos = pi L; with cosine sampling each sample's L cos / pdf is exactly pi L.
+  const UniformEnvironment env(constant_spectrum(2.0), {0, 0, 0}, 10.0f);
+  const auto lambda = SampledWavelengths::sample_uniform(0.3);
+  const LightSampleContext ctx{{0, 0, 0}, {0, 0, 1}};
+  test::TestRandom rng(1);
+  for (int i = 0; i < 100; ++i) {
+    const auto s = env.sample_li(ctx, {static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform())}, lambda);
+    ASSERT_TRUE(s.has_value());
+    const float c = glm::dot(s->wi, ctx.n);
+    EXPECT_NEAR(s->radiance[0] * c / s->pdf, 2.0f * std::numbers::pi_v<float>, 1e-3f);
+    EXPECT_NEAR(env.pdf_li(ctx, s->wi), s->pdf, 1e-5f);
+  }
+}
+
+TEST(LightSampler, PowerProportionalSelection) {
+  const PointLight a({0, 0, 0}, constant_spectrum(1.0)), b({1, 0, 0}, constant_spectrum(3.0));
+  const LightSampler power({&a, &b}, LightSelection::power);
+  EXPECT_NEAR(power.probability(0), 0.25f, 1e-6f);
+  EXPECT_NEAR(power.probability(1), 0.75f, 1e-6f);
+  EXPECT_EQ(power.sample(0.1f).light, &a);
+  EXPECT_EQ(power.sample(0.3f).light, &b);
+  const LightSampler uniform({&a, &b}, LightSelection::uniform);
+  EXPECT_NEAR(uniform.probability(1), 0.5f, 1e-6f);
+  EXPECT_EQ(LightSampler().sample(0.5f).light, nullptr);
+}
+
+}  // namespace
+}  // namespace candela
