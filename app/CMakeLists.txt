@@ -4,7 +4,7 @@ file(GLOB CANDELA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 list(REMOVE_ITEM CANDELA_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 candela_library(candela_cli
   SOURCES ${CANDELA_CLI_SOURCES}
-  PUBLIC_DEPS candela::photometry candela::spectral CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC_DEPS candela::integrators candela::imaging candela::scenes candela::photometry candela::spectral CLI11::CLI11 nlohmann_json::nlohmann_json
 )
 add_executable(candela main.cpp)
 set_target_properties(candela PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

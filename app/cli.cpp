@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "app/render_command.h"
 #include "app/spectrum_command.h"
 #include "candela/version.h"
 
@@ -14,6 +15,7 @@ int run_cli(int argc, const char* const* argv) {
   app.require_subcommand(0, 1);
   int exit_code = 0;
   add_spectrum_command(app, exit_code);
+  add_render_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

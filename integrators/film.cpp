@@ -7,25 +7,16 @@
 
 namespace candela {
 
-int SpectralBins::count() const {
-  if (!(step_nm > 0.0) || !(end_nm > start_nm)) return 0;
-  return static_cast<int>(std::floor((end_nm - start_nm) / step_nm + 1e-9));
-}
-
-Film::Film(int width, int height, const SpectralBins* bins)
-    : width_(width), height_(height), pixels_(static_cast<std::size_t>(width) * height) {
-  if (bins && bins->count() > 0) {
-    bins_ = *bins;
-    spectral_enabled_ = true;
-    spectral_.assign(pixels_.size() * static_cast<std::size_t>(bins_.count()), 0.0);
-  }
+Film::Film(int width, int height, std::optional<SpectralBinning> bins)
+    : width_(width), height_(height), bins_(std::move(bins)), pixels_(static_cast<std::size_t>(width) * height) {
+  if (bins_) spectral_.assign(pixels_.size() * bins_->bin_count(), 0.0);
 }
 
 void Film::add_sample(int x, int y, const SampledSpectrum& radiance, const SampledWavelengths& lambda) {
   const SampledXyzBar bar = sample_xyz_bar(lambda);
   double xyz[3] = {0, 0, 0};
   Pixel& p = pixels_[index(x, y)];
-  const int nb = spectral_enabled_ ? bins_.count() : 0;
+  const std::size_t nb = bins_ ? bins_->bin_count() : 0;
   for (int i = 0; i < SampledSpectrum::kSize; ++i) {
     const double pdf = lambda.pdf(i);
     if (pdf == 0.0) continue;
@@ -33,8 +24,7 @@ void Film::add_sample(int x, int y, const SampledSpectrum& radiance, const Sampl
     if (!std::isfinite(w)) w = 0.0;  // never let one bad sample poison a pixel
     xyz[0] += bar.x[i] * w, xyz[1] += bar.y[i] * w, xyz[2] += bar.z[i] * w;
     if (nb > 0) {
-      const int b = static_cast<int>(std::floor((lambda[i] - bins_.start_nm) / bins_.step_nm));
-      if (b >= 0 && b < nb) spectral_[index(x, y) * nb + b] += w / bins_.step_nm;
+      if (const auto b = bins_->bin_of(lambda[i])) spectral_[index(x, y) * nb + *b] += w / bins_->step_nm();
     }
   }
   for (int c = 0; c < 3; ++c) p.sum[c] += kKm * xyz[c];
@@ -55,10 +45,25 @@ double Film::y_standard_error(int x, int y) const {
   return std::sqrt(var / n);
 }
 
-double Film::spectral(int x, int y, int b) const {
+double Film::spectral(int x, int y, std::size_t b) const {
   const Pixel& p = pixels_[index(x, y)];
-  if (!spectral_enabled_ || !p.n) return 0.0;
-  return spectral_[index(x, y) * bins_.count() + b] / static_cast<double>(p.n);
+  if (!bins_ || !p.n) return 0.0;
+  return spectral_[index(x, y) * bins_->bin_count() + b] / static_cast<double>(p.n);
+}
+
+XyzImage Film::to_image() const {
+  XyzImage image = bins_ ? XyzImage(width_, height_, *bins_) : XyzImage(width_, height_);
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) {
+      double v[3];
+      xyz(x, y, v);
+      image.set_xyz(x, y, {v[0], v[1], v[2]});
+      if (bins_) {
+        auto s = image.spectrum(x, y);
+        for (std::size_t b = 0; b < s.size(); ++b) s[b] = static_cast<float>(spectral(x, y, b));
+      }
+    }
+  return image;
 }
 
 }  // namespace candela

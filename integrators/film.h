@@ -7,30 +7,26 @@
 // Thread safety: each pixel is written by one thread at a time (tiles).
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "imaging/spectral_binning.h"
+#include "imaging/xyz_image.h"
 #include "spectral/sampled_spectrum.h"
 #include "spectral/sampled_wavelengths.h"
 
 namespace candela {
 
-struct SpectralBins {
-  double start_nm = 380.0, end_nm = 780.0, step_nm = 10.0;
-  int count() const;
-  double centre(int i) const { return start_nm + (i + 0.5) * step_nm; }
-};
-
 class Film {
  public:
-  Film(int width, int height, const SpectralBins* bins);
+  Film(int width, int height, std::optional<SpectralBinning> bins = std::nullopt);
 
   // One path's radiance at its wavelengths, W m^-2 sr^-1 nm^-1.
   void add_sample(int x, int y, const SampledSpectrum& radiance, const SampledWavelengths& lambda);
 
   int width() const { return width_; }
   int height() const { return height_; }
-  bool has_spectral() const { return bins_.count() > 0 && spectral_enabled_; }
-  const SpectralBins& bins() const { return bins_; }
+  bool has_spectral() const { return bins_.has_value(); }
 
   std::uint64_t samples(int x, int y) const { return pixels_[index(x, y)].n; }
   // Mean X, Y, Z of a pixel (Y in cd/m^2).
@@ -38,7 +34,9 @@ class Film {
   // Standard error of the pixel's Y (cd/m^2).
   double y_standard_error(int x, int y) const;
   // Mean spectral radiance of bin b, W m^-2 sr^-1 nm^-1.
-  double spectral(int x, int y, int b) const;
+  double spectral(int x, int y, std::size_t b) const;
+  // The pixel means as an image (with the spectral layer when binned).
+  XyzImage to_image() const;
 
  private:
   struct Pixel {
@@ -49,8 +47,7 @@ class Film {
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width_ + x; }
 
   int width_, height_;
-  SpectralBins bins_;
-  bool spectral_enabled_ = false;
+  std::optional<SpectralBinning> bins_;
   std::vector<Pixel> pixels_;
   std::vector<double> spectral_;  // bins per pixel
 };

@@ -6,21 +6,13 @@
 #include <numbers>
 #include <sstream>
 
+#include "geometry/frame.h"
 #include "materials/hemisphere_sampling.h"
 #include "photometry/photometry.h"
 #include "spectral/spectral_integration.h"
 
 namespace candela {
 namespace {
-
-// An orthonormal basis around a unit n (Duff et al. 2017).
-void basis(const glm::vec3& n, glm::vec3& t, glm::vec3& b) {
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z);
-  const float c = n.x * n.y * a;
-  t = {1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x};
-  b = {c, sign + n.y * n.y * a, -n.y};
-}
 
 bool has_normal(const LightSampleContext& ctx) { return glm::dot(ctx.n, ctx.n) > 0.0f; }
 
@@ -35,7 +27,7 @@ std::optional<LightLiSample> UniformEnvironment::sample_li(const LightSampleCont
   if (has_normal(ctx)) {
     const glm::vec3 local = sample_cosine_hemisphere(u);
     glm::vec3 t, b;
-    basis(ctx.n, t, b);
+    orthonormal_basis(ctx.n, t, b);
     s.wi = glm::normalize(local.x * t + local.y * b + local.z * ctx.n);
     s.pdf = cosine_hemisphere_pdf(local.z);
   } else {
@@ -61,7 +53,7 @@ std::optional<LightLeSample> UniformEnvironment::sample_le(const glm::vec2& u_po
   LightLeSample s;
   const glm::vec3 w = -sample_uniform_sphere(u_direction);  // travel direction
   glm::vec3 t, b;
-  basis(w, t, b);
+  orthonormal_basis(w, t, b);
   const glm::vec2 d = sample_concentric_disk(u_position) * radius_;
   s.origin = centre_ - w * radius_ + d.x * t + d.y * b;
   s.direction = w;

@@ -1,4 +1,4 @@
 candela_library(materials
   SOURCES hemisphere_sampling.cpp lambert.cpp mirror.cpp reflectance_check.cpp
-  PUBLIC_DEPS candela::spectral glm::glm
+  PUBLIC_DEPS candela::geometry candela::spectral glm::glm
 )

@@ -4,10 +4,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-namespace candela {
+#include "geometry/shape_sampling.h"  // sample_concentric_disk, sample_uniform_sphere
 
-// Concentric mapping of [0,1)^2 onto the unit disk (Shirley and Chiu 1997).
-glm::vec2 sample_concentric_disk(const glm::vec2& u);
+namespace candela {
 
 // Cosine-weighted hemisphere (Malley's method): pdf = cos(theta) / pi.
 glm::vec3 sample_cosine_hemisphere(const glm::vec2& u);
@@ -17,8 +16,7 @@ float cosine_hemisphere_pdf(float cos_theta);
 glm::vec3 sample_uniform_hemisphere(const glm::vec2& u);
 float uniform_hemisphere_pdf();
 
-// Uniform sphere: pdf = 1 / (4 pi).
-glm::vec3 sample_uniform_sphere(const glm::vec2& u);
+// Uniform sphere (sample_uniform_sphere in geometry/shape_sampling.h): pdf = 1 / (4 pi).
 float uniform_sphere_pdf();
 
 }  // namespace candela

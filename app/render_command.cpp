@@ -1,0 +1,140 @@
+#include "app/render_command.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "candela/default_scene.h"
+#include "imaging/display_pipeline.h"
+#include "imaging/exr_writer.h"
+#include "imaging/ocio_config.h"
+#include "imaging/png_writer.h"
+#include "integrators/renderer.h"
+#include "scenes/scene_error.h"
+#include "scenes/scene_loader.h"
+
+namespace candela {
+namespace {
+
+struct RenderOptions {
+  std::string scene;
+  std::string output = "candela.exr";
+  std::optional<int> spp, threads;
+  std::optional<double> time_s;
+  std::optional<std::uint64_t> seed;
+  std::string spectral;
+  std::string preview, display = "sRGB", view = "Standard", ocio_config;
+  std::optional<double> exposure_ev;
+};
+
+// The one piece of process-wide state: the flag a SIGINT sets (a signal
+// handler can reach nothing else).
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) { g_interrupted = true; }
+
+int run(const RenderOptions& opt) {
+  SceneDescription d = opt.scene.empty() ? parse_scene(kDefaultSceneJson, kDefaultSceneName) : load_scene_file(opt.scene);
+  if (!d.camera) throw SceneError(d.file + ": camera: expected a camera to render an image (the scene has none)");
+  std::optional<SpectralBinning> bins;
+  if (!opt.spectral.empty()) bins = SpectralBinning::parse(opt.spectral);
+  // Resolve the display pipeline before rendering, so that a bad name fails fast.
+  std::optional<DisplayPipeline> display;
+  if (!opt.preview.empty()) {
+    const auto config = resolve_ocio_config(opt.ocio_config);
+    display.emplace(config, opt.display, opt.view,
+                    opt.exposure_ev ? Exposure::manual(*opt.exposure_ev) : Exposure::automatic());
+  }
+  const auto scene = Scene::build(d);
+  for (const auto& w : scene->warnings()) std::cerr << "candela render: warning: " << w << "\n";
+  const auto& c = *d.camera;
+  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, c.width, c.height);
+  RenderSettingsResolved settings;
+  settings.spp = opt.spp.value_or(d.render.spp);
+  settings.tracer.max_depth = d.render.max_depth;
+  settings.seed = opt.seed.value_or(d.render.seed);
+  settings.threads = opt.threads.value_or(0);
+  Film film(c.width, c.height, bins);
+
+  RenderControl control;
+  control.cancel = &g_interrupted;
+  control.time_limit_s = opt.time_s.value_or(0.0);
+  const bool tty = isatty(STDERR_FILENO);
+  if (tty) {
+    control.progress = [](double done, double seconds) {
+      const double eta = done > 0 ? seconds * (1.0 - done) / done : 0.0;
+      std::fprintf(stderr, "\rrendering %5.1f %%  %6.1f s elapsed, ETA %6.1f s", 100.0 * done, seconds, eta);
+      std::fflush(stderr);
+    };
+  }
+  g_interrupted = false;
+  auto previous = std::signal(SIGINT, on_interrupt);
+  const RenderStats stats = render_image(*scene, camera, settings, film, control);
+  std::signal(SIGINT, previous);
+  if (tty) std::fprintf(stderr, "\n");
+  if (stats.stopped_early)
+    std::cerr << "candela render: stopped early; writing the " << stats.paths << " paths computed so far\n";
+
+  const XyzImage image = film.to_image();
+  RenderMetadata meta;
+  meta.samples_per_pixel = settings.spp;
+  meta.integrator = "path";
+  meta.render_time_seconds = stats.seconds;
+  meta.seed = settings.seed;
+  meta.scene_file = d.file;
+  meta.extra["candela.pathsTraced"] = std::to_string(stats.paths);
+  const auto written = write_exr(opt.output, image, meta);
+  if (written.non_finite_values)
+    std::cerr << "candela render: warning: " << written.non_finite_values << " non-finite values written as 0\n";
+  std::cerr << "candela render: wrote " << opt.output << " (" << c.width << "x" << c.height << ", " << settings.spp
+            << " spp, " << stats.seconds << " s, " << static_cast<double>(stats.paths) / stats.seconds / 1e6
+            << " M paths/s)\n";
+  if (display) {
+    const DisplayOutput out = display->render(image);
+    write_png(opt.preview, out.image);
+    std::cerr << "candela render: wrote " << opt.preview << " (" << opt.display << " / " << opt.view << ", exposure "
+              << out.exposure_ev << " EV)\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, int& exit_code) {
+  auto opt = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "Render a scene to an EXR in absolute units (Y = luminance, cd/m2)");
+  cmd->add_option("scene", opt->scene, "Scene file (JSON); default: the built-in Cornell box");
+  cmd->add_option("-o,--output", opt->output, "Output EXR (32-bit float: X Y Z, R G B, spectral S0.*)")
+      ->capture_default_str();
+  cmd->add_option("--spp", opt->spp, "Samples per pixel (overrides the scene)")->check(CLI::PositiveNumber);
+  cmd->add_option("--time", opt->time_s, "Stop after this many seconds, keeping the samples so far")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", opt->threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", opt->seed, "Random seed (overrides the scene)");
+  cmd->add_option("--spectral", opt->spectral, "Spectral layer binning start:end:step in nm, e.g. 380:780:10");
+  cmd->add_option("--preview", opt->preview, "Also write a display-referred PNG through OpenColorIO");
+  cmd->add_option("--display", opt->display, "OCIO display for the preview")->capture_default_str();
+  cmd->add_option("--view", opt->view, "OCIO view for the preview")->capture_default_str();
+  cmd->add_option("--exposure", opt->exposure_ev, "Preview exposure in EV (default: automatic)");
+  cmd->add_option("--ocio-config", opt->ocio_config, "OCIO config (default: $OCIO, else Candela's own)");
+  cmd->callback([opt, &exit_code] {
+    try {
+      exit_code = run(*opt);
+    } catch (const SceneError& e) {
+      std::cerr << "candela render: " << e.what() << "\n";
+      exit_code = 2;
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "candela render: " << e.what() << "\n";
+      exit_code = 2;
+    } catch (const std::exception& e) {
+      std::cerr << "candela render: " << e.what() << "\n";
+      exit_code = 1;
+    }
+  });
+}
+
+}  // namespace candela

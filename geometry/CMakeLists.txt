@@ -1,0 +1,19 @@
+candela_library(geometry
+  SOURCES
+    disk.cpp
+    frame.cpp
+    geometry_scene.cpp
+    mesh_area_distribution.cpp
+    ray_offset.cpp
+    rectangle.cpp
+    shape.cpp
+    shape_intersection.cpp
+    shape_sampling.cpp
+    surface_point.cpp
+    sphere.cpp
+    triangle_mesh.cpp
+  # embree is public: GeometryScene::embree_scene() hands out the RTCScene.
+  PUBLIC_DEPS
+    glm::glm
+    embree
+)

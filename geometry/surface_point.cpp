@@ -1,0 +1,81 @@
+#include "geometry/surface_point.h"
+
+#include <cmath>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "geometry/float_rounding.h"
+
+namespace candela {
+
+namespace {
+// Bound for a float point whose exact counterpart is within double rounding
+// of the surface: gamma_5 |p| (Euclidean length of the per-axis bounds).
+float analytic_error(const glm::vec3& p) {
+  return gamma_bound(5) * glm::length(glm::abs(p));
+}
+
+// gamma_7 |sum_i |w_i| |v_i|| for a point interpolated from float vertices.
+float interpolated_error(const glm::dvec3& weighted_abs_sum) {
+  return gamma_bound(7) * static_cast<float>(glm::length(weighted_abs_sum));
+}
+}  // namespace
+
+SurfacePoint rectangle_point(const Rectangle& r, double u, double v) {
+  const glm::dvec3 c(r.corner), e1(r.edge1), e2(r.edge2);
+  const glm::dvec3 p = c + u * e1 + v * e2;
+  // Embree splits the quad (v0 v1 v2 v3) = (c, c+e1, c+e1+e2, c+e2) into the
+  // triangles (v0, v1, v3) and (v2, v3, v1); weight the vertices of the one hit.
+  const glm::dvec3 a0 = glm::abs(c), a1 = glm::abs(c + e1), a2 = glm::abs(c + e1 + e2),
+                   a3 = glm::abs(c + e2);
+  glm::dvec3 weighted;
+  if (u + v <= 1.0) {
+    weighted = std::abs(1.0 - u - v) * a0 + std::abs(u) * a1 + std::abs(v) * a3;
+  } else {
+    weighted = std::abs(u + v - 1.0) * a2 + std::abs(1.0 - u) * a3 + std::abs(1.0 - v) * a1;
+  }
+  SurfacePoint out;
+  out.position = glm::vec3(p);
+  out.normal = r.normal();
+  out.position_error = interpolated_error(weighted);
+  return out;
+}
+
+SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, double b1, double b2) {
+  const glm::dvec3 p0(mesh.positions[mesh.indices[3 * triangle]]);
+  const glm::dvec3 p1(mesh.positions[mesh.indices[3 * triangle + 1]]);
+  const glm::dvec3 p2(mesh.positions[mesh.indices[3 * triangle + 2]]);
+  const double b0 = 1.0 - b1 - b2;
+  const glm::dvec3 p = b0 * p0 + b1 * p1 + b2 * p2;
+  const glm::dvec3 weighted =
+      std::abs(b0) * glm::abs(p0) + std::abs(b1) * glm::abs(p1) + std::abs(b2) * glm::abs(p2);
+  SurfacePoint out;
+  out.position = glm::vec3(p);
+  out.normal = glm::vec3(glm::normalize(glm::cross(p1 - p0, p2 - p0)));
+  out.position_error = interpolated_error(weighted);
+  return out;
+}
+
+SurfacePoint sphere_point(const Sphere& sphere, const glm::dvec3& unit_direction) {
+  const glm::dvec3 n = glm::normalize(unit_direction);
+  const glm::dvec3 p = glm::dvec3(sphere.center) + static_cast<double>(sphere.radius) * n;
+  SurfacePoint out;
+  out.position = glm::vec3(p);
+  out.normal = glm::vec3(n);
+  out.position_error = analytic_error(out.position);
+  return out;
+}
+
+SurfacePoint disk_point(const Disk& disk, const glm::dvec3& p) {
+  const glm::dvec3 n = disk.unit_normal();
+  const glm::dvec3 c(disk.center);
+  const glm::dvec3 on_plane = p - glm::dot(p - c, n) * n;
+  SurfacePoint out;
+  out.position = glm::vec3(on_plane);
+  out.normal = glm::vec3(n);
+  out.position_error = analytic_error(out.position);
+  return out;
+}
+
+}  // namespace candela

@@ -1,0 +1,66 @@
+#include "integrators/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <tbb/blocked_range2d.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <memory>
+#include <thread>
+
+namespace candela {
+
+RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, const RenderSettingsResolved& settings,
+                         Film& film, const RenderControl& control) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
+  std::unique_ptr<tbb::global_control> limit;
+  if (settings.threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  static_cast<std::size_t>(settings.threads));
+  const PathTracer tracer(scene, settings.tracer);
+  RenderStats stats;
+  stats.spp_requested = settings.spp;
+  std::atomic<bool> stop{false};
+  const auto should_stop = [&] {
+    if (control.cancel && control.cancel->load()) return true;
+    if (control.time_limit_s > 0.0 && elapsed() > control.time_limit_s) return true;
+    return false;
+  };
+  const int w = camera.width(), h = camera.height();
+  // Passes of a few samples each: stopping keeps whole passes (and any tiles done of the next).
+  const int per_pass = std::max(1, std::min(settings.spp, 4));
+  for (int first = 0; first < settings.spp && !stop; first += per_pass) {
+    const int last = std::min(settings.spp, first + per_pass);
+    tbb::parallel_for(tbb::blocked_range2d<int>(0, h, 16, 0, w, 16), [&](const tbb::blocked_range2d<int>& tile) {
+      if (stop.load(std::memory_order_relaxed)) return;
+      for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
+        for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
+          const std::uint64_t pixel = static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(w) + static_cast<std::uint64_t>(x);
+          for (int s = first; s < last; ++s) {
+            SampleStream stream(settings.seed, pixel, static_cast<std::uint64_t>(s));
+            SampledWavelengths lambda = SampledWavelengths::sample(settings.wavelengths, stream.wavelength_u());
+            const glm::vec2 film_pos = glm::vec2(static_cast<float>(x), static_cast<float>(y)) + stream.pixel_offset();
+            const CameraRay cr = camera.generate_ray(film_pos);
+            Ray ray;
+            ray.origin = cr.origin;
+            ray.direction = cr.direction;
+            const SampledSpectrum L = tracer.radiance(ray, lambda, stream);
+            film.add_sample(x, y, L, lambda);
+          }
+        }
+      }
+      if (should_stop()) stop = true;
+    });
+    if (!stop) ++stats.passes_completed;
+    if (control.progress) control.progress(static_cast<double>(last) / settings.spp, elapsed());
+  }
+  stats.stopped_early = stop.load();
+  stats.seconds = elapsed();
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) stats.paths += film.samples(x, y);
+  return stats;
+}
+
+}  // namespace candela

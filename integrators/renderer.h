@@ -1,0 +1,44 @@
+#pragma once
+// Renders a camera image with the path tracer in parallel over tiles (TBB).
+// Samples are added in passes over the whole image, so a render stopped early
+// (Ctrl-C, a time limit) is a complete image with fewer samples per pixel. The
+// result depends only on the seed, never on the thread count.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+
+#include "integrators/camera.h"
+#include "integrators/film.h"
+#include "integrators/path_tracer.h"
+#include "scenes/scene.h"
+
+namespace candela {
+
+struct RenderControl {
+  const std::atomic<bool>* cancel = nullptr;  // set from a signal handler to stop
+  double time_limit_s = 0.0;                  // 0: no limit
+  // Called from the calling thread with the fraction done (0..1) and seconds elapsed.
+  std::function<void(double, double)> progress;
+};
+
+struct RenderStats {
+  int spp_requested = 0;
+  int passes_completed = 0;
+  double seconds = 0.0;
+  bool stopped_early = false;
+  std::uint64_t paths = 0;
+};
+
+struct RenderSettingsResolved {
+  int spp = 64;
+  PathTracerSettings tracer;
+  std::uint64_t seed = 0;
+  WavelengthStrategy wavelengths = WavelengthStrategy::visible;
+  int threads = 0;  // 0: all cores
+};
+
+RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, const RenderSettingsResolved& settings,
+                         Film& film, const RenderControl& control);
+
+}  // namespace candela

@@ -1,0 +1,88 @@
+#include "lights/area_light.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+#include <sstream>
+
+#include "geometry/frame.h"
+#include "materials/hemisphere_sampling.h"
+#include "photometry/photometry.h"
+#include "spectral/spectral_integration.h"
+
+namespace candela {
+
+AreaLight::AreaLight(const GeometryScene* geometry, std::uint32_t shape_index, Spectrum radiance, bool two_sided)
+    : geometry_(geometry), shape_index_(shape_index), radiance_(std::move(radiance)), two_sided_(two_sided) {}
+
+SampledSpectrum AreaLight::radiance(const glm::vec3& n, const glm::vec3& w, const SampledWavelengths& lambda) const {
+  if (!two_sided_ && glm::dot(n, w) <= 0.0f) return SampledSpectrum(0.0f);
+  return radiance_.sample(lambda);
+}
+
+std::optional<LightLiSample> AreaLight::sample_li(const LightSampleContext& ctx, const glm::vec2& u,
+                                                  const SampledWavelengths& lambda) const {
+  const auto s = geometry_->sample_shape(shape_index_, ctx.p, u);
+  if (!s || !(s->pdf_solid_angle > 0.0f) || !std::isfinite(s->pdf_solid_angle)) return std::nullopt;
+  const glm::vec3 d = s->position - ctx.p;
+  const float dist = glm::length(d);
+  if (!(dist > 0.0f)) return std::nullopt;
+  LightLiSample r;
+  r.wi = d / dist;
+  r.distance = dist;
+  r.p_light = s->position;
+  r.pdf = s->pdf_solid_angle;
+  r.radiance = radiance(s->normal, -r.wi, lambda);
+  if (r.radiance.is_black()) return std::nullopt;
+  return r;
+}
+
+float AreaLight::pdf_li(const LightSampleContext& ctx, const glm::vec3& p_light, const glm::vec3& n_light) const {
+  return geometry_->shape_pdf(shape_index_, ctx.p, p_light, n_light);
+}
+
+std::optional<LightLeSample> AreaLight::sample_le(const glm::vec2& u_position, const glm::vec2& u_direction,
+                                                  const SampledWavelengths& lambda) const {
+  const AreaSample a = geometry_->sample_shape_area(shape_index_, u_position);
+  glm::vec2 u = u_direction;
+  glm::vec3 n = a.normal;
+  float side_probability = 1.0f;
+  if (two_sided_) {  // pick a side with probability 1/2, reusing u.x
+    side_probability = 0.5f;
+    if (u.x < 0.5f) {
+      u.x *= 2.0f;
+    } else {
+      u.x = (u.x - 0.5f) * 2.0f;
+      n = -n;
+    }
+  }
+  const glm::vec3 local = sample_cosine_hemisphere(u);
+  const Frame f = Frame::from_normal(n);
+  LightLeSample s;
+  s.origin = a.position;
+  s.normal = n;
+  s.direction = f.to_world(local);
+  s.radiance = radiance_.sample(lambda);
+  s.pdf_position = a.pdf_area;
+  s.pdf_direction = cosine_hemisphere_pdf(local.z) * side_probability;
+  return s;
+}
+
+double AreaLight::radiant_power() const {
+  const double sides = two_sided_ ? 2.0 : 1.0;
+  return std::numbers::pi * sides * geometry_->shape_area(shape_index_) * integrate(radiance_, kLambdaMin, kLambdaMax);
+}
+
+LuminousFlux AreaLight::luminous_flux() const {
+  const double sides = two_sided_ ? 2.0 : 1.0;
+  return {std::numbers::pi * sides * geometry_->shape_area(shape_index_) * luminance(radiance_).value};
+}
+
+std::string AreaLight::describe() const {
+  std::ostringstream s;
+  s << "emitting shape #" << shape_index_ << ", " << luminance(radiance_).value << " cd/m2"
+    << (two_sided_ ? " (two-sided)" : "");
+  return s.str();
+}
+
+}  // namespace candela

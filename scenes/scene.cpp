@@ -1,0 +1,82 @@
+#include "scenes/scene.h"
+
+#include <algorithm>
+#include <glm/geometric.hpp>
+#include <stdexcept>
+
+#include "scenes/scene_error.h"
+
+namespace candela {
+
+std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection selection) {
+  std::unique_ptr<Scene> s(new Scene());
+  s->geometry_ = std::make_unique<GeometryScene>();
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  const auto grow = [&](const glm::vec3& p, float r) {
+    lo = glm::min(lo, p - glm::vec3(r));
+    hi = glm::max(hi, p + glm::vec3(r));
+  };
+  std::vector<std::uint32_t> shape_ids;
+  for (const auto& shape : d.shapes) {
+    try {
+      std::uint32_t id = 0;
+      if (const auto* r = std::get_if<Rectangle>(&shape.geometry)) {
+        id = s->geometry_->add_rectangle(*r);
+        grow(r->corner, 0), grow(r->corner + r->edge1 + r->edge2, 0), grow(r->corner + r->edge1, 0), grow(r->corner + r->edge2, 0);
+      } else if (const auto* k = std::get_if<Disk>(&shape.geometry)) {
+        id = s->geometry_->add_disk(*k);
+        grow(k->center, k->radius);
+      } else if (const auto* sp = std::get_if<Sphere>(&shape.geometry)) {
+        id = s->geometry_->add_sphere(*sp);
+        grow(sp->center, sp->radius);
+      } else {
+        const auto& m = std::get<TriangleMesh>(shape.geometry);
+        for (const auto& p : m.positions) grow(p, 0);
+        id = s->geometry_->add_mesh(m);
+      }
+      shape_ids.push_back(id);
+    } catch (const std::invalid_argument& e) {
+      throw SceneError(d.file + ": " + shape.key_path + ": " + e.what());
+    }
+  }
+  s->geometry_->commit();
+  s->bindings_.resize(s->geometry_->shape_count());
+  for (std::size_t i = 0; i < d.shapes.size(); ++i) {
+    const auto& shape = d.shapes[i];
+    ShapeBinding& b = s->bindings_[shape_ids[i]];
+    if (!shape.material.empty()) {
+      const auto& m = d.materials.at(shape.material);
+      s->materials_.push_back(m);
+      b.bsdf = m.get();
+      s->has_specular_ = s->has_specular_ || m->is_specular();
+    }
+    if (shape.emission) {
+      s->area_lights_.push_back(
+          std::make_unique<AreaLight>(s->geometry_.get(), shape_ids[i], *shape.emission, shape.two_sided));
+      b.emitter = s->area_lights_.back().get();
+      s->lights_.push_back(b.emitter);
+    }
+  }
+  const glm::vec3 centre = d.shapes.empty() ? glm::vec3(0.0f) : 0.5f * (lo + hi);
+  const float radius = d.shapes.empty() ? 1.0f : std::max(1e-3f, 0.5f * glm::length(hi - lo));
+  for (const auto& l : d.lights) {
+    if (l.kind == LightDescription::Kind::point) {
+      s->point_lights_.push_back(std::make_unique<PointLight>(l.position, l.spectrum));
+      s->lights_.push_back(s->point_lights_.back().get());
+    } else {
+      if (s->environment_) throw SceneError(d.file + ": " + l.key_path + ": expected at most one environment light");
+      s->environment_ = std::make_unique<UniformEnvironment>(l.spectrum, centre, radius);
+      s->lights_.push_back(s->environment_.get());
+    }
+  }
+  s->sampler_ = LightSampler(s->lights_, selection);
+  s->warnings_ = d.warnings;
+  for (const auto& w : s->geometry_->warnings()) s->warnings_.push_back(w);
+  return s;
+}
+
+std::size_t Scene::light_index(const Light* light) const {
+  return static_cast<std::size_t>(std::find(lights_.begin(), lights_.end(), light) - lights_.begin());
+}
+
+}  // namespace candela

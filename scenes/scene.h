@@ -1,0 +1,54 @@
+#pragma once
+// A scene prepared for rendering and measurement: the Embree geometry, the
+// material and emitter of every shape, the lights and the light sampler.
+// Built once from a SceneDescription, then read-only (safe to share between
+// threads).
+
+#include <memory>
+#include <vector>
+
+#include "geometry/geometry_scene.h"
+#include "lights/area_light.h"
+#include "lights/light_sampler.h"
+#include "lights/point_light.h"
+#include "lights/uniform_environment.h"
+#include "scenes/scene_description.h"
+
+namespace candela {
+
+struct ShapeBinding {
+  const Bsdf* bsdf = nullptr;             // null: the shape only emits (black)
+  const AreaLight* emitter = nullptr;     // null: it does not emit
+};
+
+class Scene {
+ public:
+  // Throws SceneError for geometry Embree or validation rejects.
+  static std::unique_ptr<Scene> build(const SceneDescription& description, LightSelection selection = LightSelection::power);
+
+  const GeometryScene& geometry() const { return *geometry_; }
+  const ShapeBinding& binding(std::uint32_t shape_index) const { return bindings_[shape_index]; }
+  const LightSampler& light_sampler() const { return sampler_; }
+  const std::vector<const Light*>& lights() const { return lights_; }
+  // The environment, if any (hit by rays that escape).
+  const UniformEnvironment* environment() const { return environment_.get(); }
+  bool has_specular() const { return has_specular_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  // For MIS: the index of a light in light_sampler().
+  std::size_t light_index(const Light* light) const;
+
+ private:
+  Scene() = default;
+  std::unique_ptr<GeometryScene> geometry_;
+  std::vector<std::shared_ptr<const Bsdf>> materials_;
+  std::vector<ShapeBinding> bindings_;
+  std::vector<std::unique_ptr<AreaLight>> area_lights_;
+  std::vector<std::unique_ptr<PointLight>> point_lights_;
+  std::unique_ptr<UniformEnvironment> environment_;
+  std::vector<const Light*> lights_;
+  LightSampler sampler_;
+  bool has_specular_ = false;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace candela

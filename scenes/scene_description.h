@@ -1,0 +1,63 @@
+#pragma once
+// A scene as read from its file, validated, in absolute units, before any
+// acceleration structure is built. Lengths in metres, angles in degrees.
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "geometry/disk.h"
+#include "geometry/rectangle.h"
+#include "geometry/sphere.h"
+#include "geometry/triangle_mesh.h"
+#include "materials/bsdf.h"
+#include "spectral/spectrum.h"
+
+namespace candela {
+
+struct CameraDescription {
+  glm::vec3 position{0.0f, 1.0f, 3.5f};
+  glm::vec3 look_at{0.0f, 1.0f, 0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float fov_deg = 40.0f;  // vertical
+  int width = 512, height = 512;
+};
+
+struct RenderSettings {
+  int spp = 64;
+  int max_depth = 16;  // scattering events; 1 = direct lighting only
+  std::uint64_t seed = 0;
+};
+
+struct ShapeDescription {
+  std::variant<Rectangle, Disk, Sphere, TriangleMesh> geometry;
+  std::string material;
+  // Absolute emitted spectral radiance (W m^-2 sr^-1 nm^-1), when the shape emits.
+  std::optional<Spectrum> emission;
+  bool two_sided = false;
+  std::string key_path;  // where it was defined, for messages
+};
+
+struct LightDescription {
+  enum class Kind { point, environment } kind = Kind::point;
+  glm::vec3 position{0.0f};
+  Spectrum spectrum;  // absolute: W sr^-1 nm^-1 (point) or W m^-2 sr^-1 nm^-1 (environment)
+  std::string key_path;
+};
+
+struct SceneDescription {
+  std::string file;
+  std::optional<CameraDescription> camera;
+  RenderSettings render;
+  std::map<std::string, std::shared_ptr<const Bsdf>> materials;
+  std::vector<ShapeDescription> shapes;
+  std::vector<LightDescription> lights;
+  std::vector<std::string> warnings;
+};
+
+}  // namespace candela

@@ -1,0 +1,235 @@
+#include "scenes/scene_loader.h"
+
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "materials/lambert.h"
+#include "materials/mirror.h"
+#include "photometry/photometry.h"
+#include "scenes/json_reader.h"
+#include "scenes/spectrum_parser.h"
+#include "spectral/cie_illuminants.h"
+#include "spectral/spectral_integration.h"
+#include "spectral/wavelength_range.h"
+
+namespace candela {
+namespace {
+
+CameraDescription parse_camera(JsonObject o) {
+  CameraDescription c;
+  c.position = o.vec3_or("position", c.position);
+  c.look_at = o.vec3_or("look_at", c.look_at);
+  c.up = o.vec3_or("up", c.up);
+  c.fov_deg = static_cast<float>(o.number_or("fov", c.fov_deg, {0.0, 180.0, true}));
+  if (c.fov_deg >= 180.0f) o.fail("fov", "a vertical field of view in (0, 180) degrees");
+  if (o.has("resolution")) {
+    const auto r = o.numbers("resolution", {1.0, 65536.0});
+    if (r.size() != 2 || r[0] != static_cast<int>(r[0]) || r[1] != static_cast<int>(r[1]))
+      o.fail("resolution", "[width, height], two integers in [1, 65536]");
+    c.width = static_cast<int>(r[0]), c.height = static_cast<int>(r[1]);
+  } else {
+    o.optional_raw("resolution");
+  }
+  o.finish();
+  return c;
+}
+
+RenderSettings parse_render(JsonObject o) {
+  RenderSettings r;
+  r.spp = o.integer_or("spp", r.spp, 1, 1 << 24);
+  r.max_depth = o.integer_or("max_depth", r.max_depth, 1, 1024);
+  r.seed = static_cast<std::uint64_t>(o.integer_or("seed", 0, 0, 2147483647));
+  o.finish();
+  return r;
+}
+
+std::shared_ptr<const Bsdf> parse_material(JsonObject o) {
+  const std::string type = o.string("type");
+  std::shared_ptr<const Bsdf> result;
+  try {
+    if (type == "lambert") {
+      result = std::make_shared<Lambert>(
+          parse_spectrum(o.raw("reflectance"), SpectrumRole::reflectance, o.key_path("reflectance"), o.file()));
+    } else if (type == "mirror") {
+      const auto r = o.optional_raw("reflectance");
+      result = std::make_shared<Mirror>(
+          r ? parse_spectrum(*r, SpectrumRole::reflectance, o.key_path("reflectance"), o.file()) : constant_spectrum(1.0));
+    } else {
+      o.fail("type", "a material type (lambert, mirror)");
+    }
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(o.file() + ": " + o.path() + ": " + e.what());
+  }
+  o.finish();
+  return result;
+}
+
+double integrate_over_range(const Spectrum& s) { return integrate(s, kLambdaMin, kLambdaMax); }
+
+// The spectrum shape and the absolute scale of an emitter or light.
+// quantities: {photometric key, radiometric key} pairs; the divisor turns the
+// value given into the one per unit of what the spectrum is a density of.
+Spectrum absolute_spectrum(JsonObject& o, const Spectrum& shape,
+                           const std::vector<std::pair<std::string, double>>& keys_and_divisors) {
+  std::vector<std::string> keys;
+  for (const auto& [k, d] : keys_and_divisors) keys.push_back(k);
+  const std::string key = o.one_of(keys, true);
+  double divisor = 1.0;
+  for (const auto& [k, d] : keys_and_divisors)
+    if (k == key) divisor = d;
+  const double value = o.number(key, NumberRange::non_negative()) / divisor;
+  const bool radiometric = key == "radiance" || key == "radiant_intensity" || key == "power";
+  try {
+    if (radiometric) {
+      // The spectrum integrated over the transported range equals the radiometric value.
+      const double unit = integrate_over_range(shape);
+      if (!(unit > 0.0)) throw std::invalid_argument("spectrum has no power in 360-830 nm");
+      return shape * (value / unit);
+    }
+    return scale_to_photometric(shape, value);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(o.file() + ": " + o.key_path(key) + ": " + e.what());
+  }
+}
+
+glm::vec3 nonzero(JsonObject& o, const std::string& key) {
+  const glm::vec3 v = o.vec3(key);
+  if (!(v.x != 0.0f || v.y != 0.0f || v.z != 0.0f)) o.fail(key, "a non-zero vector");
+  return v;
+}
+
+ShapeDescription parse_shape(JsonObject o, const SceneDescription& scene) {
+  ShapeDescription d;
+  d.key_path = o.path();
+  const std::string type = o.string("type");
+  try {
+    if (type == "rectangle") {
+      Rectangle r{o.vec3("corner"), o.vec3("edge1"), o.vec3("edge2")};
+      r.validate();
+      d.geometry = r;
+    } else if (type == "disk") {
+      Disk k{o.vec3("center"), nonzero(o, "normal"), static_cast<float>(o.number("radius", NumberRange::positive()))};
+      k.validate();
+      d.geometry = k;
+    } else if (type == "sphere") {
+      Sphere s{o.vec3("center"), static_cast<float>(o.number("radius", NumberRange::positive()))};
+      s.validate();
+      d.geometry = s;
+    } else if (type == "mesh") {
+      TriangleMesh m;
+      const auto p = o.numbers("positions");
+      if (p.size() % 3 != 0 || p.empty()) o.fail("positions", "a flat array of x, y, z triples");
+      for (std::size_t i = 0; i < p.size(); i += 3)
+        m.positions.emplace_back(static_cast<float>(p[i]), static_cast<float>(p[i + 1]), static_cast<float>(p[i + 2]));
+      const auto idx = o.numbers("indices", {0.0, 4294967295.0});
+      if (idx.size() % 3 != 0 || idx.empty()) o.fail("indices", "a flat array of vertex index triples");
+      for (double i : idx) {
+        if (i != static_cast<double>(static_cast<std::uint32_t>(i)) || i >= static_cast<double>(m.positions.size()))
+          o.fail("indices", "integers below the vertex count " + std::to_string(m.positions.size()));
+        m.indices.push_back(static_cast<std::uint32_t>(i));
+      }
+      m.validate();
+      d.geometry = std::move(m);
+    } else {
+      o.fail("type", "a shape type (rectangle, disk, sphere, mesh)");
+    }
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(o.file() + ": " + o.path() + ": " + e.what());
+  }
+  d.material = o.string_or("material", "");
+  if (!d.material.empty() && !scene.materials.count(d.material)) o.fail("material", "the name of a material in \"materials\"");
+  if (auto e = o.optional_raw("emission")) {
+    JsonObject eo(*e, o.key_path("emission"), o.file());
+    const Spectrum shape = parse_spectrum(eo.raw("spectrum"), SpectrumRole::emission, eo.key_path("spectrum"), o.file());
+    d.two_sided = eo.boolean_or("two_sided", false);
+    const double area = std::visit([](const auto& g) { return g.area(); }, d.geometry);
+    const double sides = d.two_sided ? 2.0 : 1.0;
+    // flux (lm) or power (W) of the whole shape: L = Phi / (pi A), per side.
+    d.emission = absolute_spectrum(eo, shape, {{"luminance", 1.0}, {"flux", std::numbers::pi * area * sides},
+                                               {"radiance", 1.0}, {"power", std::numbers::pi * area * sides}});
+    eo.finish();
+  }
+  if (d.material.empty() && !d.emission) o.fail("material", "a material (only emitting shapes may omit it)");
+  o.finish();
+  return d;
+}
+
+LightDescription parse_light(JsonObject o) {
+  LightDescription l;
+  l.key_path = o.path();
+  const std::string type = o.string("type");
+  const auto spectrum_json = o.optional_raw("spectrum");
+  const Spectrum shape = spectrum_json ? parse_spectrum(*spectrum_json, SpectrumRole::emission, o.key_path("spectrum"), o.file())
+                                       : *cie_illuminant("D65");
+  if (type == "point") {
+    l.kind = LightDescription::Kind::point;
+    l.position = o.vec3("position");
+    l.spectrum = absolute_spectrum(o, shape, {{"intensity", 1.0}, {"flux", 4.0 * std::numbers::pi},
+                                              {"radiant_intensity", 1.0}, {"power", 4.0 * std::numbers::pi}});
+  } else if (type == "environment") {
+    l.kind = LightDescription::Kind::environment;
+    l.spectrum = absolute_spectrum(o, shape, {{"luminance", 1.0}, {"radiance", 1.0}});
+  } else {
+    o.fail("type", "a light type (point, environment)");
+  }
+  o.finish();
+  return l;
+}
+
+}  // namespace
+
+SceneDescription parse_scene(const std::string& text, const std::string& file) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is the offset of the error: report it as line and column.
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') ++line, col = 1;
+      else ++col;
+    }
+    throw SceneError(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": JSON syntax error: " +
+                     std::string(e.what()).substr(std::string(e.what()).find(':') + 2));
+  }
+  SceneDescription scene;
+  scene.file = file;
+  JsonObject top(j, "", file);
+  if (auto c = top.optional_raw("camera")) scene.camera = parse_camera(JsonObject(*c, "camera", file));
+  if (auto r = top.optional_raw("render")) scene.render = parse_render(JsonObject(*r, "render", file));
+  if (auto m = top.optional_raw("materials")) {
+    JsonObject mats(*m, "materials", file);
+    for (auto it = m->begin(); it != m->end(); ++it) {
+      scene.materials[it.key()] = parse_material(JsonObject(it.value(), "materials." + it.key(), file));
+      mats.optional_raw(it.key());
+    }
+    mats.finish();
+  }
+  if (top.has("shapes")) {
+    const auto shapes = top.array("shapes");
+    for (std::size_t i = 0; i < shapes.size(); ++i)
+      scene.shapes.push_back(parse_shape(JsonObject(shapes[i], "shapes[" + std::to_string(i) + "]", file), scene));
+  } else {
+    top.optional_raw("shapes");
+  }
+  if (top.has("lights")) {
+    const auto lights = top.array("lights");
+    for (std::size_t i = 0; i < lights.size(); ++i)
+      scene.lights.push_back(parse_light(JsonObject(lights[i], "lights[" + std::to_string(i) + "]", file)));
+  } else {
+    top.optional_raw("lights");
+  }
+  top.finish();
+  return scene;
+}
+
+SceneDescription load_scene_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path + ": cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), path);
+}
+
+}  // namespace candela

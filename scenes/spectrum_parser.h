@@ -1,0 +1,23 @@
+#pragma once
+// The scene format's spectrum notation: a number (constant), a CIE
+// illuminant name ("A", "D65", "F11"...), {"blackbody": K},
+// {"rgb": [r, g, b]} (linear Rec.709, upsampled), {"nm": [...], "values": [...]}
+// (tabulated) or {"line": nm, "fwhm": nm}.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "spectral/spectrum.h"
+
+namespace candela {
+
+enum class SpectrumRole {
+  reflectance,  // bounded in [0, 1]: rgb is upsampled as a reflectance, tables are clamped outside their range
+  emission,     // a shape only: rgb is upsampled as an illuminant, tables are zero outside their range
+};
+
+// Throws SceneError naming file and key_path.
+Spectrum parse_spectrum(const nlohmann::json& value, SpectrumRole role, const std::string& key_path,
+                        const std::string& file);
+
+}  // namespace candela

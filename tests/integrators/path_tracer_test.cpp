@@ -1,0 +1,90 @@
+#include "integrators/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "scenes/scene_loader.h"
+
+namespace candela {
+namespace {
+
+struct Rendered {
+  std::unique_ptr<Scene> scene;
+  std::unique_ptr<Film> film;
+};
+
+Rendered render(const std::string& json, int spp, int max_depth, int size) {
+  const SceneDescription d = parse_scene(json, "test.json");
+  Rendered r{Scene::build(d), nullptr};
+  const auto& c = *d.camera;
+  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, size, size);
+  r.film = std::make_unique<Film>(size, size);
+  RenderSettingsResolved s;
+  s.spp = spp;
+  s.tracer.max_depth = max_depth;
+  s.seed = 1;
+  render_image(*r.scene, camera, s, *r.film, {});
+  return r;
+}
+
+double y_of(const Film& f, int x, int y) {
+  double xyz[3];
+  f.xyz(x, y, xyz);
+  return xyz[1];
+}
+
+// A Lambertian plane of reflectance rho under an isotropic point light of
+// intensity I at height h: luminance rho I cos^3(theta) / (pi h^2) at the
+// point seen at angle theta from the foot of the light.
+TEST(PathTracer, PointLightOverLambertianPlane) {
+  const double rho = 0.5, intensity = 1000.0, h = 2.0;
+  const std::string scene = R"({
+    "camera": {"position": [0, 1, 0], "look_at": [0, 0, 0], "up": [0, 0, -1], "fov": 60},
+    "materials": {"grey": {"type": "lambert", "reflectance": 0.5}},
+    "shapes": [{"type": "rectangle", "corner": [-50, 0, 50], "edge1": [100, 0, 0], "edge2": [0, 0, -100], "material": "grey"}],
+    "lights": [{"type": "point", "position": [0, 2, 0], "spectrum": "A", "intensity": 1000}]
+  })";
+  const int n = 9;
+  const auto r = render(scene, 256, 1, n);
+  // The centre pixel looks straight down at the foot of the light.
+  const double exact = rho * intensity / (std::numbers::pi * h * h);
+  const double sigma = r.film->y_standard_error(n / 2, n / 2);
+  // Bias budget: the pixel averages cos^3 over its footprint (+-0.064 m at h = 2 m): < 0.2 %.
+  EXPECT_LT(std::abs(y_of(*r.film, n / 2, n / 2) - exact), 4 * sigma + 0.002 * exact)
+      << y_of(*r.film, n / 2, n / 2) << " vs " << exact;
+}
+
+// White furnace: a Lambertian sphere of reflectance rho inside a uniform
+// environment of luminance L: every pixel, sphere or not, is L for rho = 1
+// (in expectation), and the sphere converges to L for any rho as depth grows.
+TEST(PathTracer, WhiteFurnace) {
+  const std::string scene = R"({
+    "camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 30},
+    "materials": {"white": {"type": "lambert", "reflectance": 1}},
+    "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "white"}],
+    "lights": [{"type": "environment", "spectrum": "D65", "luminance": 100}]
+  })";
+  const int n = 5;
+  const auto r = render(scene, 512, 64, n);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const double v = y_of(*r.film, x, y), sigma = r.film->y_standard_error(x, y);
+      EXPECT_LT(std::abs(v - 100.0), 4 * sigma + 1e-3) << x << "," << y << ": " << v << " +- " << sigma;
+    }
+}
+
+TEST(PathTracer, EmittingDiskSeenDirectly) {
+  const std::string scene = R"({
+    "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 10},
+    "shapes": [{"type": "disk", "center": [0, 0, 0], "normal": [0, 0, 1], "radius": 1,
+                "emission": {"spectrum": {"blackbody": 3000}, "luminance": 10000}}]
+  })";
+  const auto r = render(scene, 64, 4, 3);
+  // The centre pixel sees only the disk: its luminance, within 4 standard errors of the spectral estimate.
+  EXPECT_LT(std::abs(y_of(*r.film, 1, 1) - 10000.0), 4 * r.film->y_standard_error(1, 1)) << y_of(*r.film, 1, 1);
+}
+
+}  // namespace
+}  // namespace candela
