@@ -198,6 +198,8 @@ struct GeometryScene::Impl {
   GeometryHandle make_geometry(Entry& e);
 };
 
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "vertex buffers are copied as float3");
+
 GeometryHandle GeometryScene::Impl::make_geometry(Entry& e) {
   if (auto* r = std::get_if<Rectangle>(&e.shape)) {
     GeometryHandle g = new_geometry(device, RTC_GEOMETRY_TYPE_QUAD);
@@ -281,15 +283,16 @@ std::uint32_t GeometryScene::add_mesh(TriangleMesh mesh) {
   const std::size_t input_triangles = mesh.triangle_count();
   if (input_triangles == 0) throw std::invalid_argument("TriangleMesh: the mesh has no triangles");
   CleanedMesh cleaned = drop_degenerate_triangles(std::move(mesh));
-  const auto index = static_cast<std::uint32_t>(impl_->entries.size());
-  for (const std::string& w : cleaned.warnings) {
-    impl_->warnings.push_back("shape " + std::to_string(index) + " (triangle mesh): " + w);
-  }
   if (cleaned.mesh.triangle_count() == 0) {
     throw std::invalid_argument("TriangleMesh: all " + std::to_string(input_triangles) +
                                 " triangles are degenerate (zero area)");
   }
-  return impl_->add(Entry{std::move(cleaned.mesh), std::move(cleaned.source_triangle), {}, 0.0});
+  const std::uint32_t index =
+      impl_->add(Entry{std::move(cleaned.mesh), std::move(cleaned.source_triangle), {}, 0.0});
+  for (const std::string& w : cleaned.warnings) {
+    impl_->warnings.push_back("shape " + std::to_string(index) + " (triangle mesh): " + w);
+  }
+  return index;
 }
 
 void GeometryScene::commit() {
@@ -389,16 +392,12 @@ std::optional<ShapeSample> GeometryScene::sample_shape(std::uint32_t shape_index
                                                        const glm::vec3& ref, glm::vec2 u) const {
   impl_->require_committed("sample_shape");
   const Entry& e = impl_->entry(shape_index);
-  if (const auto* m = std::get_if<TriangleMesh>(&e.shape)) {
-    std::optional<ShapeSample> s = sample_solid_angle(*m, e.distribution, ref, u);
-    if (s) s->primitive_index = e.source_triangle[s->primitive_index];
-    return s;
-  }
   return std::visit(
       [&](const auto& shape) -> std::optional<ShapeSample> {
-        using S = std::decay_t<decltype(shape)>;
-        if constexpr (std::is_same_v<S, TriangleMesh>) {
-          return std::nullopt;  // handled above
+        if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, TriangleMesh>) {
+          std::optional<ShapeSample> s = sample_solid_angle(shape, e.distribution, ref, u);
+          if (s) s->primitive_index = e.source_triangle[s->primitive_index];
+          return s;
         } else {
           return sample_solid_angle(shape, ref, u);
         }
@@ -409,16 +408,12 @@ std::optional<ShapeSample> GeometryScene::sample_shape(std::uint32_t shape_index
 AreaSample GeometryScene::sample_shape_area(std::uint32_t shape_index, glm::vec2 u) const {
   impl_->require_committed("sample_shape_area");
   const Entry& e = impl_->entry(shape_index);
-  if (const auto* m = std::get_if<TriangleMesh>(&e.shape)) {
-    AreaSample s = sample_area(*m, e.distribution, u);
-    s.primitive_index = e.source_triangle[s.primitive_index];
-    return s;
-  }
   return std::visit(
       [&](const auto& shape) -> AreaSample {
-        using S = std::decay_t<decltype(shape)>;
-        if constexpr (std::is_same_v<S, TriangleMesh>) {
-          return AreaSample{};  // handled above
+        if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, TriangleMesh>) {
+          AreaSample s = sample_area(shape, e.distribution, u);
+          s.primitive_index = e.source_triangle[s.primitive_index];
+          return s;
         } else {
           return sample_area(shape, u);
         }
@@ -430,14 +425,10 @@ float GeometryScene::shape_pdf(std::uint32_t shape_index, const glm::vec3& ref,
                                const glm::vec3& point, const glm::vec3& normal) const {
   impl_->require_committed("shape_pdf");
   const Entry& e = impl_->entry(shape_index);
-  if (const auto* m = std::get_if<TriangleMesh>(&e.shape)) {
-    return pdf_solid_angle(*m, e.distribution, ref, point, normal);
-  }
   return std::visit(
       [&](const auto& shape) -> float {
-        using S = std::decay_t<decltype(shape)>;
-        if constexpr (std::is_same_v<S, TriangleMesh>) {
-          return 0.0f;  // handled above
+        if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, TriangleMesh>) {
+          return pdf_solid_angle(shape, e.distribution, ref, point, normal);
         } else {
           return pdf_solid_angle(shape, ref, point, normal);
         }

@@ -36,7 +36,7 @@ glm::vec3 offset_ray_origin(const glm::vec3& p, const glm::vec3& ng, const glm::
 glm::vec3 offset_ray_origin(const glm::vec3& p, const glm::vec3& ng, float position_error,
                             const glm::vec3& w) {
   const glm::vec3 n = glm::dot(ng, w) < 0.0f ? -ng : ng;
-  glm::vec3 out = p + 0.1f * position_error * n;
+  glm::vec3 out = p + position_error * n;
   // Round away: the sum above may have rounded back toward the surface.
   for (int axis = 0; axis < 3; ++axis) {
     if (n[axis] > 0.0f) {

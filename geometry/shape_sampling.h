@@ -17,6 +17,7 @@
 // Samplers return nullopt when the density would be infinite (reference point
 // on the sample, or seeing it edge-on); pdf functions then return 0.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 

@@ -15,7 +15,8 @@ namespace candela {
 struct TriangleMesh {
   std::vector<glm::vec3> positions;
   std::vector<std::uint32_t> indices;  // three per triangle
-  std::vector<glm::vec3> normals;      // optional: empty or one per position
+  std::vector<glm::vec3> normals;      // optional: empty or one per position (a zero
+                                       // normal is allowed: shading falls back to the geometric one)
   std::vector<glm::vec2> uvs;          // optional: empty or one per position
 
   std::size_t triangle_count() const { return indices.size() / 3; }

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <limits>
+#include <ostream>
 
 #include <gtest/gtest.h>
 
@@ -34,10 +35,14 @@ bool inside(const glm::vec3& p, glm::vec3 lo, glm::vec3 hi, float tol) {
 struct BoxCase {
   glm::vec3 lo, hi;
 };
+void PrintTo(const BoxCase& c, std::ostream* os) {
+  *os << "box (" << c.lo.x << ", " << c.lo.y << ", " << c.lo.z << ") - (" << c.hi.x << ", " << c.hi.y
+      << ", " << c.hi.z << ")";
+}
 
-class ClosedBox : public ::testing::TestWithParam<BoxCase> {};
+class geometry_ClosedBox : public ::testing::TestWithParam<BoxCase> {};
 
-TEST_P(ClosedBox, OutwardNormalsAndNoLeaks) {
+TEST_P(geometry_ClosedBox, OutwardNormalsAndNoLeaks) {
   const auto [lo, hi] = GetParam();
   GeometryScene scene;
   add_box(scene, lo, hi);
@@ -104,11 +109,63 @@ TEST_P(ClosedBox, OutwardNormalsAndNoLeaks) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Boxes, ClosedBox,
+    Boxes, geometry_ClosedBox,
     ::testing::Values(BoxCase{{-1.25f, -0.5f, -2.0f}, {0.75f, 1.5f, 1.0f}},
                       // 1e5 m from the origin (values exact in float at that scale).
                       BoxCase{{100000.25f, -70000.5f, 30000.0f}, {100002.75f, -69999.0f, 30003.5f}}),
     [](const auto& param_info) { return param_info.index == 0 ? std::string("near_origin") : std::string("far"); });
+
+TEST(geometry_ClosedMesh, RotatedCubeMeshHasNoLeaks) {
+  // Rectangles only share bit-identical vertices when axis-aligned; an
+  // arbitrarily oriented closed body is a mesh with shared vertices.
+  const glm::vec3 offset(3.0f, -1.0f, 2.0f);
+  const glm::vec3 a = glm::normalize(glm::vec3(0.8f, 0.3f, -0.2f));
+  const glm::vec3 b = glm::normalize(glm::cross(glm::vec3(0.1f, 0.2f, 1.0f), a));
+  const glm::vec3 c = glm::cross(a, b);
+  TriangleMesh mesh;
+  for (int k = 0; k < 8; ++k) {
+    mesh.positions.push_back(offset + ((k & 1) ? 1.3f : -1.3f) * a + ((k & 2) ? 0.9f : -0.9f) * b +
+                             ((k & 4) ? 1.7f : -1.7f) * c);
+  }
+  const std::uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                     {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) mesh.indices.insert(mesh.indices.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
+  GeometryScene scene;
+  scene.add_mesh(mesh);
+  scene.commit();
+  testing::Rng rng(77);
+  int escaped = 0, rays = 0;
+  for (int i = 0; i < 30000; ++i) {
+    const glm::vec3 o = offset + rng.uniform(-1.2f, 1.2f) * a + rng.uniform(-0.8f, 0.8f) * b +
+                        rng.uniform(-1.6f, 1.6f) * c;
+    glm::vec3 target;
+    if (i % 3 == 0) {
+      target = mesh.positions[static_cast<std::size_t>(i / 3 % 8)];  // a vertex
+    } else if (i % 3 == 1) {
+      // A point on an edge of a face, including the diagonals.
+      const std::size_t t = static_cast<std::size_t>(i / 3 % 12);
+      const glm::vec3& p0 = mesh.positions[mesh.indices[3 * t]];
+      const glm::vec3& p1 = mesh.positions[mesh.indices[3 * t + 1 + static_cast<std::size_t>(i / 36 % 2)]];
+      target = glm::mix(p0, p1, rng.uniform());
+    } else {
+      target = o + rng.direction();
+    }
+    std::optional<SurfaceHit> h = scene.intersect(Ray{o, glm::normalize(target - o)});
+    ++rays;
+    if (!h) ++escaped;
+    // Bounces only from generic hits: a hit exactly on a vertex or an edge of
+    // a tilted body lies on the neighbouring faces only up to rounding, and
+    // no offset along one face's normal can put the origin inside them all.
+    if (i % 3 != 2) continue;
+    for (int bounce = 0; bounce < 4 && h; ++bounce) {
+      h = scene.intersect(spawn_ray(*h, rng.hemisphere(-h->geometric_normal)));
+      ++rays;
+      if (!h) ++escaped;
+    }
+  }
+  EXPECT_EQ(rays, 70000);  // 30000 primary rays, 4 bounces after each of 10000
+  EXPECT_EQ(escaped, 0);
+}
 
 }  // namespace
 }  // namespace candela

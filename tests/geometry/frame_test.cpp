@@ -21,7 +21,7 @@ void expect_orthonormal(const Frame& f, float tol) {
   EXPECT_NEAR(glm::dot(glm::cross(f.tangent, f.bitangent), f.normal), 1.0f, tol);
 }
 
-TEST(Frame, DuffBasisIsOrthonormalForRandomAndSpecialNormals) {
+TEST(geometry_Frame, DuffBasisIsOrthonormalForRandomAndSpecialNormals) {
   testing::Rng rng(1);
   for (int i = 0; i < 100000; ++i) {
     const Frame f = Frame::from_normal(rng.direction());
@@ -40,7 +40,7 @@ TEST(Frame, DuffBasisIsOrthonormalForRandomAndSpecialNormals) {
   }
 }
 
-TEST(Frame, LocalWorldRoundTrip) {
+TEST(geometry_Frame, LocalWorldRoundTrip) {
   testing::Rng rng(2);
   for (int i = 0; i < 1000; ++i) {
     const Frame f = Frame::from_normal(rng.direction());
@@ -51,7 +51,7 @@ TEST(Frame, LocalWorldRoundTrip) {
   }
 }
 
-TEST(Frame, TangentIsKeptWhenUsableAndReplacedWhenNot) {
+TEST(geometry_Frame, TangentIsKeptWhenUsableAndReplacedWhenNot) {
   const glm::vec3 n(0, 0, 1);
   Frame f = Frame::from_normal_tangent(n, {2.0f, 0.0f, 0.5f});
   EXPECT_NEAR(f.tangent.x, 1.0f, 1e-7f);
@@ -65,7 +65,7 @@ TEST(Frame, TangentIsKeptWhenUsableAndReplacedWhenNot) {
   }
 }
 
-TEST(Frame, DegenerateShadingNormalFallsBackToGeometric) {
+TEST(geometry_Frame, DegenerateShadingNormalFallsBackToGeometric) {
   const glm::vec3 ng = glm::normalize(glm::vec3(0.3f, -0.2f, 0.9f));
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (const glm::vec3 bad : {glm::vec3(0.0f), glm::vec3(nan, 0, 1), glm::vec3(1e-30f, 0, 0),

@@ -25,7 +25,7 @@ GeometryScene mixed_scene() {
   return scene;
 }
 
-TEST(GeometryScene, ShapeIndicesAreSequentialAndShapesKept) {
+TEST(geometry_GeometryScene, ShapeIndicesAreSequentialAndShapesKept) {
   GeometryScene scene = mixed_scene();
   EXPECT_EQ(scene.shape_count(), 4u);
   EXPECT_EQ(shape_kind(scene.shape(0)), "rectangle");
@@ -35,7 +35,7 @@ TEST(GeometryScene, ShapeIndicesAreSequentialAndShapesKept) {
   EXPECT_THROW(scene.shape(4), std::out_of_range);
 }
 
-TEST(GeometryScene, QueriesRequireCommit) {
+TEST(geometry_GeometryScene, QueriesRequireCommit) {
   GeometryScene scene = mixed_scene();
   EXPECT_FALSE(scene.committed());
   EXPECT_EQ(scene.embree_scene(), nullptr);
@@ -47,14 +47,14 @@ TEST(GeometryScene, QueriesRequireCommit) {
   EXPECT_THROW(scene.sample_shape(9, {0, 0, 5}, {0.5f, 0.5f}), std::out_of_range);
 }
 
-TEST(GeometryScene, EmptySceneMissesEverything) {
+TEST(geometry_GeometryScene, EmptySceneMissesEverything) {
   GeometryScene scene;
   scene.commit();
   EXPECT_FALSE(scene.intersect(Ray{{0, 0, 0}, {0, 0, 1}}));
   EXPECT_FALSE(scene.occluded(Ray{{0, 0, 0}, {0, 0, 1}}));
 }
 
-TEST(GeometryScene, MovedSceneKeepsWorking) {
+TEST(geometry_GeometryScene, MovedSceneKeepsWorking) {
   GeometryScene a = mixed_scene();
   a.commit();
   GeometryScene b = std::move(a);
@@ -73,7 +73,7 @@ TEST(GeometryScene, MovedSceneKeepsWorking) {
   EXPECT_NE(c.embree_device(), d.embree_device());
 }
 
-TEST(GeometryScene, ConcurrentQueriesMatchSerialOnes) {
+TEST(geometry_GeometryScene, ConcurrentQueriesMatchSerialOnes) {
   GeometryScene scene = mixed_scene();
   scene.commit();
   constexpr int kRays = 20000;
@@ -98,7 +98,7 @@ TEST(GeometryScene, ConcurrentQueriesMatchSerialOnes) {
   EXPECT_EQ(serial, parallel);
 }
 
-TEST(GeometryScene, EmbreeSceneCanBeTracedDirectly) {
+TEST(geometry_GeometryScene, EmbreeSceneCanBeTracedDirectly) {
   GeometryScene scene = mixed_scene();
   scene.commit();
   RTCIntersectContext context;
@@ -125,7 +125,7 @@ TEST(GeometryScene, EmbreeSceneCanBeTracedDirectly) {
   EXPECT_FLOAT_EQ(rh.ray.tfar, 5.0f);
 }
 
-TEST(GeometryScene, NearestOfSeveralShapes) {
+TEST(geometry_GeometryScene, NearestOfSeveralShapes) {
   GeometryScene scene = mixed_scene();
   scene.commit();
   // Along +x at z = 1: sphere surface at x = 1... from x = 2 the disk at x = 3 is first.

@@ -30,7 +30,7 @@ void expect_frame_safe(const SurfaceHit& h) {
 
 Ray ray(glm::vec3 o, glm::vec3 d) { return Ray{o, glm::normalize(d)}; }
 
-TEST(Intersection, Rectangle) {
+TEST(geometry_Intersection, Rectangle) {
   GeometryScene scene;
   const Rectangle rect{{-1, -2, 3}, {2, 0, 0}, {0, 4, 0}};  // z = 3, normal +z
   const auto id = scene.add_rectangle(rect);
@@ -73,7 +73,7 @@ TEST(Intersection, Rectangle) {
   EXPECT_FALSE(scene.occluded(ray({0, 0, 5}, {0, 0, -1}), 1.9f));
 }
 
-TEST(Intersection, Disk) {
+TEST(geometry_Intersection, Disk) {
   GeometryScene scene;
   const glm::vec3 n = glm::normalize(glm::vec3(1, 1, 0));
   const Disk disk{{2, 0, 0}, {3, 3, 0}, 0.5f};  // unnormalized normal on purpose
@@ -113,7 +113,7 @@ TEST(Intersection, Disk) {
   EXPECT_FALSE(scene.intersect(ray({2, 0, -3}, {0, 0, 1})));
 }
 
-TEST(Intersection, SphereFromOutsideInsideAndGrazing) {
+TEST(geometry_Intersection, SphereFromOutsideInsideAndGrazing) {
   GeometryScene scene;
   const Sphere sphere{{1, 2, 3}, 2.0f};
   const auto id = scene.add_sphere(sphere);
@@ -171,7 +171,7 @@ TEST(Intersection, SphereFromOutsideInsideAndGrazing) {
   EXPECT_FALSE(scene.occluded(ray({10, 2, 3}, {-1, 0, 0}), 6.9f));
 }
 
-TEST(Intersection, SphereIsExactNotTessellated) {
+TEST(geometry_Intersection, SphereIsExactNotTessellated) {
   // Points just inside / outside the silhouette at many angles around the axis.
   GeometryScene scene;
   scene.add_sphere({{0, 0, 0}, 1.0f});
@@ -184,7 +184,7 @@ TEST(Intersection, SphereIsExactNotTessellated) {
   }
 }
 
-TEST(Intersection, SmallFarSphereIsAccurate) {
+TEST(geometry_Intersection, SmallFarSphereIsAccurate) {
   // The naive b^2 - ac discriminant loses everything here; the robust one does not.
   GeometryScene scene;
   scene.add_sphere({{0, 0, 0}, 1e-3f});
@@ -195,7 +195,7 @@ TEST(Intersection, SmallFarSphereIsAccurate) {
   EXPECT_NEAR(h->t, 1e4 - std::sqrt(1e-6 - 25e-8), 1e-3);
 }
 
-TEST(Intersection, MeshAttributes) {
+TEST(geometry_Intersection, MeshAttributes) {
   GeometryScene scene;
   TriangleMesh mesh;
   mesh.positions = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}};
@@ -230,7 +230,7 @@ TEST(Intersection, MeshAttributes) {
   EXPECT_FALSE(scene.intersect(ray({1.1f, 1.1f, 1}, {0, 0, -1})));
 }
 
-TEST(Intersection, MeshWindingDefinesTheNormal) {
+TEST(geometry_Intersection, MeshWindingDefinesTheNormal) {
   GeometryScene scene;
   scene.add_mesh({{{0, 0, 0}, {0, 1, 0}, {1, 0, 0}}, {0, 1, 2}, {}, {}});  // clockwise from +z
   scene.commit();
@@ -240,7 +240,7 @@ TEST(Intersection, MeshWindingDefinesTheNormal) {
   EXPECT_EQ(h->shading_normal, glm::vec3(0, 0, -1));
 }
 
-TEST(Intersection, ReferenceRoutinesAgreeWithTheScene) {
+TEST(geometry_Intersection, ReferenceRoutinesAgreeWithTheScene) {
   // The double-precision reference routines against the Embree scene.
   const Rectangle rect{{-1, -1, 0}, {2, 0, 0.5f}, {0, 2, 0}};
   const Disk disk{{0, 0, 3}, {0.2f, 0.1f, 1.0f}, 1.2f};

@@ -32,7 +32,7 @@ double triangle_solid_angle(glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
   return 2.0 * std::atan2(numerator, denominator);
 }
 
-TEST(ShapeSampling, WarpsStayInTheirDomains) {
+TEST(geometry_ShapeSampling, WarpsStayInTheirDomains) {
   testing::Rng rng(1);
   for (int i = 0; i < 10000; ++i) {
     const glm::vec2 u = rng.uniform2();
@@ -54,7 +54,7 @@ struct AreaCase {
   double exact_second_moment;  // E|p - centroid|^2 under uniform area sampling
 };
 
-TEST(ShapeSampling, AreaSamplersAreUniformWithExactPdf) {
+TEST(geometry_ShapeSampling, AreaSamplersAreUniformWithExactPdf) {
   const glm::dvec3 c(1.0, -2.0, 0.5);
   const glm::vec3 e1(2.0f, 0.0f, 1.0f), e2(0.0f, 3.0f, 0.0f);
   const double l1 = glm::length(glm::dvec3(e1)), l2 = 3.0;
@@ -111,7 +111,7 @@ TEST(ShapeSampling, AreaSamplersAreUniformWithExactPdf) {
   }
 }
 
-TEST(ShapeSampling, SamplesLieOnTheirShapes) {
+TEST(geometry_ShapeSampling, SamplesLieOnTheirShapes) {
   testing::Rng rng(3);
   const Disk disk{{1, 2, 3}, {0.3f, -0.4f, 1.0f}, 2.0f};
   const Sphere sphere{{-1, 0, 2}, 0.5f};
@@ -129,7 +129,7 @@ TEST(ShapeSampling, SamplesLieOnTheirShapes) {
   }
 }
 
-TEST(ShapeSampling, SphereSolidAngleFromOutside) {
+TEST(geometry_ShapeSampling, SphereSolidAngleFromOutside) {
   const Sphere sphere{{0.5f, -1.0f, 2.0f}, 0.8f};
   GeometryScene scene;
   const auto id = scene.add_sphere(sphere);
@@ -170,7 +170,7 @@ TEST(ShapeSampling, SphereSolidAngleFromOutside) {
   }
 }
 
-TEST(ShapeSampling, SphereConeSamplesAreTheFirstHitsOfTheirDirections) {
+TEST(geometry_ShapeSampling, SphereConeSamplesAreTheFirstHitsOfTheirDirections) {
   const Sphere sphere{{0, 0, 0}, 1.0f};
   GeometryScene scene;
   const auto id = scene.add_sphere(sphere);
@@ -191,7 +191,7 @@ TEST(ShapeSampling, SphereConeSamplesAreTheFirstHitsOfTheirDirections) {
   }
 }
 
-TEST(ShapeSampling, SphereFromInsideUsesAreaSampling) {
+TEST(geometry_ShapeSampling, SphereFromInsideUsesAreaSampling) {
   const Sphere sphere{{0, 0, 0}, 2.0f};
   GeometryScene scene;
   const auto id = scene.add_sphere(sphere);
@@ -211,7 +211,7 @@ TEST(ShapeSampling, SphereFromInsideUsesAreaSampling) {
   EXPECT_DOUBLE_EQ(sphere_solid_angle(sphere, ref), 4.0 * kPi);
 }
 
-TEST(ShapeSampling, PlanarSolidAnglesMatchClosedForms) {
+TEST(geometry_ShapeSampling, PlanarSolidAnglesMatchClosedForms) {
   std::uint32_t seed = 40;
   // Rectangle: two triangles' solid angles.
   {
@@ -284,7 +284,7 @@ TEST(ShapeSampling, PlanarSolidAnglesMatchClosedForms) {
   }
 }
 
-TEST(ShapeSampling, AreaToSolidAngleConversion) {
+TEST(geometry_ShapeSampling, AreaToSolidAngleConversion) {
   // pdf_area dist^2 / |cos|: point at distance 2, normal at 60 degrees.
   const glm::vec3 n(0.0f, std::sqrt(3.0f) / 2.0f, 0.5f);
   EXPECT_NEAR(area_to_solid_angle_pdf(0.25f, {0, 0, 2}, {0, 0, 0}, n), 0.25f * 4.0f / 0.5f, 1e-6f);

@@ -31,7 +31,7 @@ void expect_invalid(F&& f, std::initializer_list<const char*> needles) {
   }
 }
 
-TEST(ShapeValidation, AreasAreExact) {
+TEST(geometry_ShapeValidation, AreasAreExact) {
   EXPECT_DOUBLE_EQ((Rectangle{{1, 2, 3}, {2, 0, 0}, {0, 0, 3}}.area()), 6.0);
   // A parallelogram: |e1 x e2|.
   EXPECT_DOUBLE_EQ((Rectangle{{0, 0, 0}, {2, 0, 0}, {1, 3, 0}}.area()), 6.0);
@@ -44,7 +44,7 @@ TEST(ShapeValidation, AreasAreExact) {
   EXPECT_EQ(glm::vec3(glm::normalize(mesh.triangle_cross(0))), glm::vec3(0, 0, 1));
 }
 
-TEST(ShapeValidation, RectangleErrors) {
+TEST(geometry_ShapeValidation, RectangleErrors) {
   expect_invalid([] { Rectangle{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}.validate(); },
                  {"Rectangle", "zero area"});
   expect_invalid([] { Rectangle{{0, 0, 0}, {0, 0, 0}, {0, 1, 0}}.validate(); },
@@ -54,7 +54,7 @@ TEST(ShapeValidation, RectangleErrors) {
   EXPECT_NO_THROW((Rectangle{{0, 0, 0}, {1, 0, 0}, {0, 1e-3f, 0}}.validate()));
 }
 
-TEST(ShapeValidation, DiskErrors) {
+TEST(geometry_ShapeValidation, DiskErrors) {
   expect_invalid([] { Disk{{0, 0, 0}, {0, 0, 1}, -1.0f}.validate(); }, {"Disk", "radius", "-1"});
   expect_invalid([] { Disk{{0, 0, 0}, {0, 0, 1}, kNan}.validate(); }, {"Disk", "radius", "nan"});
   expect_invalid([] { Disk{{0, 0, 0}, {0, 0, 1}, 0.0f}.validate(); }, {"Disk", "radius"});
@@ -64,14 +64,14 @@ TEST(ShapeValidation, DiskErrors) {
   expect_invalid([] { Disk{{0, kInf, 0}, {0, 0, 1}, 1.0f}.validate(); }, {"Disk", "center"});
 }
 
-TEST(ShapeValidation, SphereErrors) {
+TEST(geometry_ShapeValidation, SphereErrors) {
   expect_invalid([] { Sphere{{0, 0, 0}, -2.0f}.validate(); }, {"Sphere", "radius", "-2"});
   expect_invalid([] { Sphere{{0, 0, 0}, kNan}.validate(); }, {"Sphere", "radius"});
   expect_invalid([] { Sphere{{0, 0, 0}, 0.0f}.validate(); }, {"Sphere", "radius"});
   expect_invalid([] { Sphere{{kNan, 0, 0}, 1.0f}.validate(); }, {"Sphere", "center"});
 }
 
-TEST(ShapeValidation, MeshErrors) {
+TEST(geometry_ShapeValidation, MeshErrors) {
   const std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   expect_invalid([&] { TriangleMesh{p, {0, 1, 3}, {}, {}}.validate(); },
                  {"TriangleMesh", "index 3", "triangle 0", "out of range", "3 positions"});
@@ -88,7 +88,7 @@ TEST(ShapeValidation, MeshErrors) {
   EXPECT_NO_THROW((TriangleMesh{p, {0, 1, 2}, {}, {}}.validate()));
 }
 
-TEST(ShapeValidation, SceneValidatesEveryShape) {
+TEST(geometry_ShapeValidation, SceneValidatesEveryShape) {
   GeometryScene scene;
   expect_invalid([&] { scene.add_sphere({{0, 0, 0}, -1.0f}); }, {"Sphere", "radius"});
   expect_invalid([&] { scene.add_disk({{0, 0, 0}, {0, 0, 0}, 1.0f}); }, {"Disk", "normal"});
@@ -98,13 +98,14 @@ TEST(ShapeValidation, SceneValidatesEveryShape) {
   expect_invalid([&] { scene.add_mesh({{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}, {0, 1, 2, 0, 0, 1}, {}, {}}); },
                  {"all 2 triangles are degenerate"});
   EXPECT_EQ(scene.shape_count(), 0u);  // nothing half-added
+  EXPECT_TRUE(scene.warnings().empty());
   EXPECT_EQ(scene.add_sphere({{0, 0, 0}, 1.0f}), 0u);
   scene.commit();
   EXPECT_THROW(scene.add_sphere({{0, 0, 0}, 1.0f}), std::logic_error);
   EXPECT_THROW(scene.commit(), std::logic_error);
 }
 
-TEST(ShapeValidation, DegenerateTrianglesAreDroppedAndReported) {
+TEST(geometry_ShapeValidation, DegenerateTrianglesAreDroppedAndReported) {
   // Triangles: 0 good, 1 repeated index, 2 collinear, 3 good (area 2), 4 coincident points.
   TriangleMesh mesh;
   mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}, {0, 0, 2}, {0, 2, 0}, {2, 0, 0}};
