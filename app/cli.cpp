@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "app/info_command.h"
 #include "app/render_command.h"
 #include "app/spectrum_command.h"
 #include "candela/version.h"
@@ -16,6 +17,7 @@ int run_cli(int argc, const char* const* argv) {
   int exit_code = 0;
   add_spectrum_command(app, exit_code);
   add_render_command(app, exit_code);
+  add_info_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
