@@ -45,8 +45,17 @@ Spectrum parse_spectrum(const nlohmann::json& value, SpectrumRole role, const st
         result = rgb_illuminant_spectrum(rgb);
       }
     } else if (kind == "nm") {
-      auto nm = obj.numbers("nm", NumberRange::positive());
       auto values = obj.numbers("values", NumberRange::non_negative());
+      std::vector<double> nm;
+      if (obj.raw("nm").is_object()) {  // a regular grid: {"start": nm, "step": nm}
+        JsonObject grid = obj.object("nm");
+        const double start = grid.number("start", NumberRange::positive());
+        const double step = grid.number("step", NumberRange::positive());
+        grid.finish();
+        for (std::size_t i = 0; i < values.size(); ++i) nm.push_back(start + step * static_cast<double>(i));
+      } else {
+        nm = obj.numbers("nm", NumberRange::positive());
+      }
       result = tabulated_spectrum(std::move(nm), std::move(values),
                                   role == SpectrumRole::reflectance ? Extrapolation::clamp : Extrapolation::zero);
       if (role == SpectrumRole::reflectance && result.max_value() > 1.0) obj.fail("values", "reflectances in [0, 1]");

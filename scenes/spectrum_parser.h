@@ -2,7 +2,8 @@
 // The scene format's spectrum notation: a number (constant), a CIE
 // illuminant name ("A", "D65", "F11"...), {"blackbody": K},
 // {"rgb": [r, g, b]} (linear Rec.709, upsampled), {"nm": [...], "values": [...]}
-// (tabulated) or {"line": nm, "fwhm": nm}.
+// or {"nm": {"start": nm, "step": nm}, "values": [...]} (tabulated), or
+// {"line": nm, "fwhm": nm}.
 
 #include <nlohmann/json.hpp>
 #include <string>
