@@ -30,6 +30,7 @@ struct RenderOptions {
   std::string spectral;
   std::string preview, display = "sRGB", view = "Standard", ocio_config;
   std::optional<double> exposure_ev;
+  std::string light_selection = "power";
 };
 
 // The one piece of process-wide state: the flag a SIGINT sets (a signal
@@ -49,7 +50,7 @@ int run(const RenderOptions& opt) {
     display.emplace(config, opt.display, opt.view,
                     opt.exposure_ev ? Exposure::manual(*opt.exposure_ev) : Exposure::automatic());
   }
-  const auto scene = Scene::build(d);
+  const auto scene = Scene::build(d, opt.light_selection == "uniform" ? LightSelection::uniform : LightSelection::power);
   for (const auto& w : scene->warnings()) std::cerr << "candela render: warning: " << w << "\n";
   const auto& c = *d.camera;
   const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, c.width, c.height);
@@ -120,6 +121,10 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--display", opt->display, "OCIO display for the preview")->capture_default_str();
   cmd->add_option("--view", opt->view, "OCIO view for the preview")->capture_default_str();
   cmd->add_option("--exposure", opt->exposure_ev, "Preview exposure in EV (default: automatic)");
+  cmd->add_option("--light-selection", opt->light_selection,
+                  "Next-event light choice: power (proportional to radiant power) or uniform")
+      ->check(CLI::IsMember({"power", "uniform"}))
+      ->capture_default_str();
   cmd->add_option("--ocio-config", opt->ocio_config, "OCIO config (default: $OCIO, else Candela's own)");
   cmd->callback([opt, &exit_code] {
     try {

@@ -66,3 +66,50 @@ TEST(RenderOutput, ExrChannelsAttributesAndSpectralConsistency) {
 
 }  // namespace
 }  // namespace candela
+
+namespace candela {
+namespace {
+
+// A render stopped by --time or by Ctrl-C (SIGINT) still writes a complete
+// image of the samples computed so far.
+TEST(RenderOutput, StoppedRendersKeepWhatWasComputed) {
+  const fs::path dir = fs::path(testing::TempDir()) / "candela_render_stop";
+  fs::create_directories(dir);
+  const fs::path scene = dir / "scene.json";
+  std::ofstream(scene) << R"({
+    "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40, "resolution": [32, 32]},
+    "materials": {"w": {"type": "lambert", "reflectance": 0.5}},
+    "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 0.8, "material": "w"}],
+    "lights": [{"type": "environment", "spectrum": "D65", "luminance": 100}]
+  })";
+  const fs::path timed = dir / "timed.exr";
+  const auto t = test::run_candela("render " + scene.string() + " -o " + timed.string() + " --spp 10000000 --time 0.5", true);
+  EXPECT_EQ(t.exit_code, 0) << t.out;
+  EXPECT_NE(t.out.find("stopped early"), std::string::npos) << t.out;
+  // The top row sees only the environment (the sphere subtends 15.5 degrees, the row is at 20):
+  // its mean over 32 pixels is 100 cd/m2 within a few per cent even after a few tens of samples.
+  const auto top_row_mean = [](const ExrChannels& e) {
+    double sum = 0.0;
+    for (int x = 0; x < 32; ++x) sum += e.channels.at("Y")[static_cast<std::size_t>(x)];
+    return sum / 32.0;
+  };
+  const ExrChannels a = read_exr_channels(timed);
+  EXPECT_NEAR(top_row_mean(a), 100.0, 3.0);
+
+  const fs::path interrupted = dir / "interrupted.exr";
+  const std::string cmd = "timeout -s INT 1 " + test::candela_binary() + " render " + scene.string() + " -o " +
+                          interrupted.string() + " --spp 10000000 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  char buf[4096];
+  std::string out;
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  pclose(p);
+  EXPECT_NE(out.find("stopped early"), std::string::npos) << out;
+  ASSERT_TRUE(fs::exists(interrupted)) << out;
+  const ExrChannels b = read_exr_channels(interrupted);
+  EXPECT_NEAR(top_row_mean(b), 100.0, 3.0);
+}
+
+}  // namespace
+}  // namespace candela
