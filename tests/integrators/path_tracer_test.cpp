@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "scenes/scene_loader.h"
 
@@ -37,7 +39,9 @@ double y_of(const Film& f, int x, int y) {
 
 // A Lambertian plane of reflectance rho under an isotropic point light of
 // intensity I at height h: luminance rho I cos^3(theta) / (pi h^2) at the
-// point seen at angle theta from the foot of the light.
+// point seen at angle theta from the foot of the light. Each pixel is
+// compared with that law averaged over the pixel's footprint (a 32 x 32
+// quadrature of the box filter, so no bias budget is needed).
 TEST(PathTracer, PointLightOverLambertianPlane) {
   const double rho = 0.5, intensity = 1000.0, h = 2.0;
   const std::string scene = R"({
@@ -48,12 +52,27 @@ TEST(PathTracer, PointLightOverLambertianPlane) {
   })";
   const int n = 9;
   const auto r = render(scene, 256, 1, n);
-  // The centre pixel looks straight down at the foot of the light.
-  const double exact = rho * intensity / (std::numbers::pi * h * h);
-  const double sigma = r.film->y_standard_error(n / 2, n / 2);
-  // Bias budget: the pixel averages cos^3 over its footprint (+-0.064 m at h = 2 m): < 0.2 %.
-  EXPECT_LT(std::abs(y_of(*r.film, n / 2, n / 2) - exact), 4 * sigma + 0.002 * exact)
-      << y_of(*r.film, n / 2, n / 2) << " vs " << exact;
+  const PerspectiveCamera camera({0, 1, 0}, {0, 0, 0}, {0, 0, -1}, 60.0f, n, n);
+  const auto expected = [&](int px, int py) {
+    double sum = 0.0;
+    const int q = 32;
+    for (int j = 0; j < q; ++j)
+      for (int i = 0; i < q; ++i) {
+        const CameraRay ray = camera.generate_ray({px + (i + 0.5f) / q, py + (j + 0.5f) / q});
+        const double t = -ray.origin.y / ray.direction.y;  // the plane y = 0
+        const double x = ray.origin.x + t * ray.direction.x, z = ray.origin.z + t * ray.direction.z;
+        const double cos_theta = h / std::sqrt(x * x + z * z + h * h);
+        sum += rho * intensity * cos_theta * cos_theta * cos_theta / (std::numbers::pi * h * h);
+      }
+    return sum / (q * q);
+  };
+  for (const auto& [px, py] : std::vector<std::pair<int, int>>{{4, 4}, {0, 4}, {8, 8}, {2, 6}, {0, 0}}) {
+    const double exact = expected(px, py), sigma = r.film->y_standard_error(px, py);
+    EXPECT_LT(std::abs(y_of(*r.film, px, py) - exact), 4 * sigma) << px << "," << py << ": " << y_of(*r.film, px, py)
+                                                                   << " vs " << exact << " +- " << sigma;
+  }
+  // The centre pixel is close to the on-axis value rho I / (pi h^2).
+  EXPECT_NEAR(expected(4, 4) / (rho * intensity / (std::numbers::pi * h * h)), 1.0, 2e-3);
 }
 
 // White furnace: a Lambertian sphere of reflectance rho inside a uniform

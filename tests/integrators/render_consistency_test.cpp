@@ -14,9 +14,10 @@ struct Rendered {
   std::unique_ptr<Film> film;
 };
 
-Rendered render(const std::string& json, int spp, int size, int threads = 0, std::uint64_t seed = 1) {
+Rendered render(const std::string& json, int spp, int size, int threads = 0, std::uint64_t seed = 1,
+                LightSelection selection = LightSelection::power) {
   const SceneDescription d = parse_scene(json, "test.json");
-  Rendered r{Scene::build(d), nullptr};
+  Rendered r{Scene::build(d, selection), nullptr};
   const auto& c = *d.camera;
   const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, size, size);
   r.film = std::make_unique<Film>(size, size);
@@ -96,6 +97,27 @@ TEST(Renderer, DeterministicWhateverTheThreadCount) {
       any_difference_with_other_seed |= y_of(*a.film, x, y) != y_of(*c.film, x, y);
     }
   EXPECT_TRUE(any_difference_with_other_seed);
+}
+
+// Power-proportional and uniform light selection estimate the same image.
+TEST(Renderer, LightSelectionStrategiesAgree) {
+  const std::string scene = R"({
+    "camera": {"position": [0, 3, 0.01], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40},
+    "materials": {"w": {"type": "lambert", "reflectance": 0.7}},
+    "shapes": [{"type": "rectangle", "corner": [-5, 0, 5], "edge1": [10, 0, 0], "edge2": [0, 0, -10], "material": "w"},
+               {"type": "disk", "center": [1, 2, 0], "normal": [0, -1, 0], "radius": 0.2,
+                "emission": {"spectrum": "D65", "luminance": 20000}}],
+    "lights": [{"type": "point", "position": [-1, 1, 0], "intensity": 20},
+               {"type": "point", "position": [0, 1.5, 1], "spectrum": "A", "intensity": 300}]
+  })";
+  const auto p = render(scene, 128, 4, 0, 1, LightSelection::power);
+  const auto u = render(scene, 128, 4, 0, 2, LightSelection::uniform);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 4; ++x) {
+      const double sp = p.film->y_standard_error(x, y), su = u.film->y_standard_error(x, y);
+      EXPECT_LT(std::abs(y_of(*p.film, x, y) - y_of(*u.film, x, y)), 4 * std::sqrt(sp * sp + su * su))
+          << x << "," << y << ": " << y_of(*p.film, x, y) << " vs " << y_of(*u.film, x, y);
+    }
 }
 
 }  // namespace
