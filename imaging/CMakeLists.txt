@@ -11,6 +11,7 @@ candela_library(imaging
     exr_reader.cpp
     exr_spectral_layout.cpp
     exr_writer.cpp
+    false_colour.cpp
     non_finite_values.cpp
     ocio_color_conversion.cpp
     ocio_config.cpp

@@ -1,0 +1,113 @@
+#include "imaging/false_colour.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace candela {
+namespace {
+
+using Colour = std::array<std::uint8_t, 3>;
+
+// The ramp: five anchor colours, linearly interpolated (a design choice, not data).
+Colour ramp(double t) {
+  static constexpr double anchors[5][3] = {{0, 0, 255}, {0, 255, 255}, {0, 255, 0}, {255, 255, 0}, {255, 0, 0}};
+  t = std::clamp(t, 0.0, 1.0) * 4.0;
+  const int i = std::min(3, static_cast<int>(t));
+  const double f = t - i;
+  Colour c;
+  for (int k = 0; k < 3; ++k)
+    c[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(std::lround(anchors[i][k] + f * (anchors[i + 1][k] - anchors[i][k])));
+  return c;
+}
+
+// A 3x5 pixel font for the legend: digits, '.', '-', 'e', '+', 'l', 'x', ' '.
+const std::array<const char*, 5>* glyph(char ch) {
+  static const std::array<const char*, 5> digits[10] = {
+      {"###", "#.#", "#.#", "#.#", "###"}, {".#.", "##.", ".#.", ".#.", "###"}, {"###", "..#", "###", "#..", "###"},
+      {"###", "..#", "###", "..#", "###"}, {"#.#", "#.#", "###", "..#", "..#"}, {"###", "#..", "###", "..#", "###"},
+      {"###", "#..", "###", "#.#", "###"}, {"###", "..#", "..#", "..#", "..#"}, {"###", "#.#", "###", "#.#", "###"},
+      {"###", "#.#", "###", "..#", "###"}};
+  static const std::array<const char*, 5> dot{"...", "...", "...", "...", ".#."};
+  static const std::array<const char*, 5> minus{"...", "...", "###", "...", "..."};
+  static const std::array<const char*, 5> plus{"...", ".#.", "###", ".#.", "..."};
+  static const std::array<const char*, 5> e{"###", "#..", "###", "#..", "###"};
+  static const std::array<const char*, 5> l{"#..", "#..", "#..", "#..", "###"};
+  static const std::array<const char*, 5> x{"...", "#.#", ".#.", "#.#", "..."};
+  static const std::array<const char*, 5> space{"...", "...", "...", "...", "..."};
+  if (ch >= '0' && ch <= '9') return &digits[ch - '0'];
+  switch (ch) {
+    case '.': return &dot;
+    case '-': return &minus;
+    case '+': return &plus;
+    case 'e': return &e;
+    case 'l': return &l;
+    case 'x': return &x;
+    default: return &space;
+  }
+}
+
+void draw_text(Rgb8Image& img, int x0, int y0, const std::string& text, int scale, Colour colour) {
+  for (std::size_t c = 0; c < text.size(); ++c) {
+    const auto& g = *glyph(text[c]);
+    for (int gy = 0; gy < 5; ++gy)
+      for (int gx = 0; gx < 3; ++gx) {
+        if (g[static_cast<std::size_t>(gy)][gx] != '#') continue;
+        for (int sy = 0; sy < scale; ++sy)
+          for (int sx = 0; sx < scale; ++sx) {
+            const int px = x0 + (static_cast<int>(c) * 4 + gx) * scale + sx, py = y0 + gy * scale + sy;
+            if (px >= 0 && py >= 0 && px < img.width() && py < img.height()) img.set_pixel(px, py, colour);
+          }
+      }
+  }
+}
+
+}  // namespace
+
+Rgb8Image false_colour_map(const std::vector<double>& values, int columns, int rows, const FalseColourOptions& o) {
+  if (columns <= 0 || rows <= 0 || values.size() != static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows))
+    throw std::invalid_argument("false_colour_map: expected rows * columns values");
+  double lo = INFINITY, hi = -INFINITY;
+  for (double v : values)
+    if (std::isfinite(v) && (o.scale == FalseColourScale::linear || v > 0.0)) lo = std::min(lo, v), hi = std::max(hi, v);
+  if (!std::isfinite(lo)) lo = 0.0, hi = 1.0;
+  if (o.scale == FalseColourScale::linear) lo = std::min(lo, 0.0);
+  if (!(hi > lo)) hi = lo + (lo > 0 ? lo : 1.0);
+  const auto normalise = [&](double v) {
+    if (o.scale == FalseColourScale::logarithmic) return v > 0 ? (std::log(v) - std::log(lo)) / (std::log(hi) - std::log(lo)) : 0.0;
+    return (v - lo) / (hi - lo);
+  };
+  const int cell = std::max(1, o.cell_pixels), legend_w = 200, map_w = columns * cell, map_h = rows * cell;
+  const int height = std::max(map_h, 260);
+  Rgb8Image img(map_w + legend_w, height);
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) img.set_pixel(x, y, {255, 255, 255});
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < columns; ++c) {
+      const double v = values[static_cast<std::size_t>(r * columns + c)];
+      const Colour col = std::isfinite(v) ? ramp(normalise(v)) : Colour{128, 128, 128};
+      for (int y = 0; y < cell; ++y)
+        for (int x = 0; x < cell; ++x) img.set_pixel(c * cell + x, r * cell + y, col);
+    }
+  // Legend: a vertical bar from hi (top) to lo (bottom) with five labelled ticks.
+  const int bar_x = map_w + 16, bar_top = 20, bar_h = 220;
+  for (int y = 0; y < bar_h; ++y) {
+    const Colour col = ramp(1.0 - static_cast<double>(y) / (bar_h - 1));
+    for (int x = 0; x < 24; ++x) img.set_pixel(bar_x + x, bar_top + y, col);
+  }
+  for (int k = 0; k <= 4; ++k) {
+    const double t = 1.0 - k / 4.0;
+    const double v = o.scale == FalseColourScale::logarithmic ? std::exp(std::log(lo) + t * (std::log(hi) - std::log(lo)))
+                                                              : lo + t * (hi - lo);
+    char text[64];
+    std::snprintf(text, sizeof text, "%.4g %s", v, o.unit.c_str());
+    const int y = bar_top + static_cast<int>(std::lround((1.0 - t) * (bar_h - 1)));
+    for (int x = 0; x < 6; ++x) img.set_pixel(bar_x + 24 + x, y, {0, 0, 0});
+    draw_text(img, bar_x + 34, y - 5, text, 2, {0, 0, 0});
+  }
+  return img;
+}
+
+}  // namespace candela
