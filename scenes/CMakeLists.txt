@@ -3,6 +3,7 @@ candela_library(scenes
   SOURCES ${CANDELA_SCENES_SOURCES}
   PUBLIC_DEPS candela::geometry candela::lights candela::materials candela::photometry candela::spectral
               nlohmann_json::nlohmann_json glm::glm
+  PRIVATE_DEPS TinyGLTF::TinyGLTF
 )
 # The built-in default scene, compiled in so that `candela render` needs no file.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/cornell-box.json CANDELA_DEFAULT_SCENE_JSON)

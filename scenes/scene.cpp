@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <glm/geometric.hpp>
+#include <numbers>
 #include <stdexcept>
 
+#include "lights/directional_light.h"
+#include "lights/spot_light.h"
 #include "scenes/scene_error.h"
 
 namespace candela {
@@ -63,6 +66,19 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection se
     if (l.kind == LightDescription::Kind::point) {
       s->point_lights_.push_back(std::make_unique<PointLight>(l.position, l.spectrum));
       s->lights_.push_back(s->point_lights_.back().get());
+    } else if (l.kind == LightDescription::Kind::spot || l.kind == LightDescription::Kind::directional) {
+      constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+      try {
+        if (l.kind == LightDescription::Kind::spot)
+          s->other_lights_.push_back(std::make_unique<SpotLight>(l.position, l.direction, l.cone_angle_deg * kRadiansPerDegree,
+                                                                 l.falloff_start_deg * kRadiansPerDegree, l.spectrum));
+        else
+          s->other_lights_.push_back(std::make_unique<DirectionalLight>(
+              l.direction, l.spectrum, l.angular_diameter_deg * kRadiansPerDegree, centre, radius));
+      } catch (const std::invalid_argument& e) {
+        throw SceneError(d.file + ": " + l.key_path + ": " + e.what());
+      }
+      s->lights_.push_back(s->other_lights_.back().get());
     } else {
       if (s->environment_) throw SceneError(d.file + ": " + l.key_path + ": expected at most one environment light");
       s->environment_ = std::make_unique<UniformEnvironment>(l.spectrum, centre, radius);

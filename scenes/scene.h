@@ -44,6 +44,7 @@ class Scene {
   std::vector<ShapeBinding> bindings_;
   std::vector<std::unique_ptr<AreaLight>> area_lights_;
   std::vector<std::unique_ptr<PointLight>> point_lights_;
+  std::vector<std::unique_ptr<const Light>> other_lights_;  // spot, directional
   std::unique_ptr<UniformEnvironment> environment_;
   std::vector<const Light*> lights_;
   LightSampler sampler_;

@@ -1,0 +1,534 @@
+#include "scenes/gltf_loader.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
+#include <iterator>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "materials/lambert.h"
+#include "materials/mirror.h"
+#include "photometry/photometry.h"
+#include "scenes/scene_error.h"
+#include "scenes/transform.h"
+#include "spectral/rgb_color_space.h"
+#include "spectral/rgb_to_spectrum.h"
+
+namespace candela {
+namespace {
+
+constexpr const char* kLightsExtension = "KHR_lights_punctual";
+constexpr const char* kEmissiveStrengthExtension = "KHR_materials_emissive_strength";
+
+// Textures are ignored: do not decode any image.
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+  return true;
+}
+
+std::string trimmed(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (!trimmed(line).empty()) out.push_back(trimmed(line));
+  return out;
+}
+
+double luminance_of(const Rgb& rgb) { return linear_srgb().to_xyz(rgb).y; }
+
+struct MaterialBinding {
+  std::string name;  // in SceneDescription::materials
+  std::optional<Spectrum> emission;
+  bool two_sided = false;
+};
+
+class Importer {
+ public:
+  Importer(const GltfSource& source, SceneDescription& scene) : source_(source), scene_(scene) {}
+
+  void run() {
+    load();
+    check_required_extensions();
+    materials_.resize(model_.materials.size());
+    const std::vector<int> roots = scene_roots();
+    std::vector<bool> on_path(model_.nodes.size(), false);
+    for (int root : roots) visit(root, source_.placement, on_path);
+  }
+
+ private:
+  // --- messages ---------------------------------------------------------
+  std::string prefix() const { return scene_.file + ": " + source_.key_path + ".file: " + source_.path; }
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw SceneError(prefix() + ": " + (where.empty() ? "" : where + ": ") + what);
+  }
+  void warn(const std::string& where, const std::string& what) {
+    scene_.warnings.push_back(prefix() + ": " + (where.empty() ? "" : where + ": ") + what);
+  }
+  static std::string at(const std::string& array, std::size_t i) { return array + "[" + std::to_string(i) + "]"; }
+
+  // --- file -------------------------------------------------------------
+  void load() {
+    std::ifstream in(source_.path, std::ios::binary);
+    if (!in)
+      throw SceneError(scene_.file + ": " + source_.key_path + ".file: cannot open the glTF file " + source_.path);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (bytes.size() >= std::numeric_limits<unsigned int>::max()) fail("", "file too large for tinygltf (4 GB)");
+    std::string base = std::filesystem::path(source_.path).parent_path().string();
+    if (base.empty()) base = ".";
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(&skip_image, nullptr);
+    std::string err, warnings;
+    const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+    const bool ok =
+        binary ? loader.LoadBinaryFromMemory(&model_, &err, &warnings, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                             static_cast<unsigned int>(bytes.size()), base)
+               : loader.LoadASCIIFromString(&model_, &err, &warnings, bytes.data(),
+                                            static_cast<unsigned int>(bytes.size()), base);
+    if (!ok)
+      fail("", std::string("not a valid glTF 2.0 ") + (binary ? "binary (.glb)" : "JSON (.gltf)") +
+                   " file: " + (trimmed(err).empty() ? "tinygltf gave no reason" : trimmed(err)));
+    for (const auto& w : lines(warnings)) warn("", "tinygltf: " + w);
+    if (!trimmed(err).empty()) warn("", "tinygltf: " + trimmed(err));
+  }
+
+  void check_required_extensions() {
+    static const std::set<std::string> supported{kLightsExtension, kEmissiveStrengthExtension, "KHR_mesh_quantization",
+                                                 "KHR_texture_transform"};
+    for (const auto& e : model_.extensionsRequired)
+      if (!supported.count(e)) fail("extensionsRequired", "requires the extension " + e + ", which Candela does not support");
+  }
+
+  std::vector<int> scene_roots() {
+    if (!model_.scenes.empty()) {
+      int s = model_.defaultScene;
+      if (s < 0) s = 0;
+      if (static_cast<std::size_t>(s) >= model_.scenes.size())
+        fail("scene", "expected the index of one of the " + std::to_string(model_.scenes.size()) + " scenes, got " +
+                          std::to_string(model_.defaultScene));
+      if (model_.scenes.size() > 1) warn("scenes", "the file has several scenes; importing scenes[" + std::to_string(s) + "]");
+      return model_.scenes[static_cast<std::size_t>(s)].nodes;
+    }
+    // No scene: every node that is nobody's child.
+    std::vector<bool> is_child(model_.nodes.size(), false);
+    for (const auto& n : model_.nodes)
+      for (int c : n.children)
+        if (c >= 0 && static_cast<std::size_t>(c) < model_.nodes.size()) is_child[static_cast<std::size_t>(c)] = true;
+    std::vector<int> roots;
+    for (std::size_t i = 0; i < model_.nodes.size(); ++i)
+      if (!is_child[i]) roots.push_back(static_cast<int>(i));
+    return roots;
+  }
+
+  // --- nodes ------------------------------------------------------------
+  glm::dmat4 local_transform(const tinygltf::Node& n, const std::string& where) const {
+    if (!n.matrix.empty()) {
+      if (n.matrix.size() != 16) fail(where + ".matrix", "expected 16 numbers");
+      return glm::make_mat4(n.matrix.data());  // column-major, as glTF stores it
+    }
+    glm::dmat4 m(1.0);
+    if (!n.translation.empty()) {
+      if (n.translation.size() != 3) fail(where + ".translation", "expected 3 numbers");
+      m = glm::translate(m, glm::dvec3(n.translation[0], n.translation[1], n.translation[2]));
+    }
+    if (!n.rotation.empty()) {
+      if (n.rotation.size() != 4) fail(where + ".rotation", "expected a quaternion of 4 numbers (x, y, z, w)");
+      const glm::dquat q(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);  // glm: (w, x, y, z)
+      const double len = glm::length(q);
+      if (!(len > 0.0) || !std::isfinite(len)) fail(where + ".rotation", "expected a non-zero quaternion");
+      m = m * glm::mat4_cast(q / len);
+    }
+    if (!n.scale.empty()) {
+      if (n.scale.size() != 3) fail(where + ".scale", "expected 3 numbers");
+      m = glm::scale(m, glm::dvec3(n.scale[0], n.scale[1], n.scale[2]));
+    }
+    return m;
+  }
+
+  void visit(int index, const glm::dmat4& parent, std::vector<bool>& on_path) {
+    if (index < 0 || static_cast<std::size_t>(index) >= model_.nodes.size())
+      fail("nodes", "a node index " + std::to_string(index) + " is out of range (the file has " +
+                        std::to_string(model_.nodes.size()) + " nodes)");
+    const auto i = static_cast<std::size_t>(index);
+    const std::string where = at("nodes", i);
+    if (on_path[i]) fail(where, "the node hierarchy has a cycle through this node");
+    on_path[i] = true;
+    const tinygltf::Node& node = model_.nodes[i];
+    const glm::dmat4 world = parent * local_transform(node, where);
+    for (std::size_t k = 0; k < 16; ++k)
+      if (!std::isfinite(glm::value_ptr(world)[k])) fail(where, "its transform is not finite");
+    if (node.skin >= 0) warn(where, "skinning is ignored: the mesh is placed by the node transform alone");
+    if (node.camera >= 0 && !camera_warned_) {
+      warn(where, "glTF cameras are ignored (the scene file's camera is used)");
+      camera_warned_ = true;
+    }
+    if (node.mesh >= 0) add_mesh(node.mesh, world, where);
+    const auto light = node.extensions.find(kLightsExtension);
+    if (light != node.extensions.end()) add_light(light->second, world, where);
+    for (int c : node.children) visit(c, world, on_path);
+    on_path[i] = false;
+  }
+
+  // --- accessors --------------------------------------------------------
+  // The accessor's elements as doubles (count * components), checking every
+  // index and byte range against the file.
+  std::vector<double> read_accessor(int index, int expected_type, const std::string& where, std::size_t& count) const {
+    if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size())
+      fail(where, "accessor " + std::to_string(index) + " is out of range (the file has " +
+                      std::to_string(model_.accessors.size()) + " accessors)");
+    const std::string aw = where + " (" + at("accessors", static_cast<std::size_t>(index)) + ")";
+    const tinygltf::Accessor& a = model_.accessors[static_cast<std::size_t>(index)];
+    if (a.type != expected_type) {
+      const char* names[] = {"SCALAR", "VEC2", "VEC3", "VEC4"};
+      const int n = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(expected_type));
+      fail(aw, std::string("expected an accessor of type ") + (n >= 1 && n <= 4 ? names[n - 1] : "?"));
+    }
+    if (a.sparse.isSparse) fail(aw, "sparse accessors are not supported");
+    const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
+    const int component_size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
+    if (components <= 0 || component_size <= 0 || a.componentType == TINYGLTF_COMPONENT_TYPE_DOUBLE)
+      fail(aw, "unknown component type " + std::to_string(a.componentType));
+    count = a.count;
+    const std::size_t n = static_cast<std::size_t>(components);
+    if (count > (std::size_t(1) << 31)) fail(aw, "count " + std::to_string(count) + " is too large");
+    std::vector<double> out(count * n, 0.0);
+    if (a.bufferView < 0) return out;  // no buffer view: all zeros (glTF 2.0, 3.6.2.1)
+    if (static_cast<std::size_t>(a.bufferView) >= model_.bufferViews.size())
+      fail(aw, "bufferView " + std::to_string(a.bufferView) + " is out of range (the file has " +
+                   std::to_string(model_.bufferViews.size()) + ")");
+    const tinygltf::BufferView& view = model_.bufferViews[static_cast<std::size_t>(a.bufferView)];
+    const std::string vw = at("bufferViews", static_cast<std::size_t>(a.bufferView));
+    if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model_.buffers.size())
+      fail(vw, "buffer " + std::to_string(view.buffer) + " is out of range");
+    const tinygltf::Buffer& buffer = model_.buffers[static_cast<std::size_t>(view.buffer)];
+    if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
+      fail(vw, "bytes " + std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
+                   " lie beyond its buffer (" + std::to_string(buffer.data.size()) + " bytes)");
+    const int stride_int = a.ByteStride(view);
+    if (stride_int <= 0) fail(aw, "invalid byteStride " + std::to_string(view.byteStride) + " of " + vw);
+    const std::size_t stride = static_cast<std::size_t>(stride_int);
+    const std::size_t element = n * static_cast<std::size_t>(component_size);
+    if (count == 0) return out;
+    const std::size_t end = a.byteOffset + stride * (count - 1) + element;
+    if (end > view.byteLength)
+      fail(aw, std::to_string(count) + " elements from byte " + std::to_string(a.byteOffset) + " need " +
+                   std::to_string(end) + " bytes, beyond the " + std::to_string(view.byteLength) + " of " + vw);
+    const unsigned char* base = buffer.data.data() + view.byteOffset + a.byteOffset;
+    for (std::size_t e = 0; e < count; ++e)
+      for (std::size_t c = 0; c < n; ++c)
+        out[e * n + c] = component(base + e * stride + c * static_cast<std::size_t>(component_size), a.componentType,
+                                   a.normalized);
+    return out;
+  }
+
+  template <class T>
+  static T load_as(const unsigned char* p) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+
+  // One component, normalised integers mapped as glTF 2.0 section 3.11 defines.
+  static double component(const unsigned char* p, int type, bool normalized) {
+    switch (type) {
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: return load_as<float>(p);
+      case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        const double v = load_as<std::int8_t>(p);
+        return normalized ? std::max(v / 127.0, -1.0) : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+        const double v = load_as<std::uint8_t>(p);
+        return normalized ? v / 255.0 : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        const double v = load_as<std::int16_t>(p);
+        return normalized ? std::max(v / 32767.0, -1.0) : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        const double v = load_as<std::uint16_t>(p);
+        return normalized ? v / 65535.0 : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_INT: return load_as<std::int32_t>(p);
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        const double v = load_as<std::uint32_t>(p);
+        return normalized ? v / 4294967295.0 : v;
+      }
+      default: return 0.0;
+    }
+  }
+
+  // --- meshes -----------------------------------------------------------
+  void add_mesh(int mesh_index, const glm::dmat4& world, const std::string& node_where) {
+    if (static_cast<std::size_t>(mesh_index) >= model_.meshes.size())
+      fail(node_where + ".mesh", "mesh " + std::to_string(mesh_index) + " is out of range (the file has " +
+                                     std::to_string(model_.meshes.size()) + " meshes)");
+    const auto m = static_cast<std::size_t>(mesh_index);
+    const tinygltf::Mesh& mesh = model_.meshes[m];
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
+      add_primitive(mesh.primitives[p], world, at("meshes", m) + "." + at("primitives", p), node_where);
+  }
+
+  void add_primitive(const tinygltf::Primitive& prim, const glm::dmat4& world, const std::string& where,
+                     const std::string& node_where) {
+    if (prim.mode != TINYGLTF_MODE_TRIANGLES) {
+      static const char* modes[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP", "TRIANGLES", "TRIANGLE_STRIP",
+                                    "TRIANGLE_FAN"};
+      const std::string mode = prim.mode >= 0 && prim.mode <= 6 ? modes[prim.mode] : std::to_string(prim.mode);
+      warn(where, "skipped: primitive mode " + mode + " (only TRIANGLES is imported)");
+      return;
+    }
+    if (!prim.targets.empty()) warn(where, "morph targets are ignored");
+    const auto pos = prim.attributes.find("POSITION");
+    if (pos == prim.attributes.end()) {
+      warn(where, "skipped: it has no POSITION attribute");
+      return;
+    }
+    TriangleMesh mesh;
+    std::size_t n_vertices = 0;
+    const auto positions = read_accessor(pos->second, TINYGLTF_TYPE_VEC3, where + ".attributes.POSITION", n_vertices);
+    mesh.positions.reserve(n_vertices);
+    for (std::size_t v = 0; v < n_vertices; ++v)
+      mesh.positions.emplace_back(transform_point(world, {positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]}));
+    if (const auto nor = prim.attributes.find("NORMAL"); nor != prim.attributes.end()) {
+      std::size_t count = 0;
+      const auto normals = read_accessor(nor->second, TINYGLTF_TYPE_VEC3, where + ".attributes.NORMAL", count);
+      if (count != n_vertices)
+        fail(where + ".attributes.NORMAL", "expected " + std::to_string(n_vertices) + " normals (one per position), got " +
+                                               std::to_string(count));
+      const glm::dmat3 nm = normal_matrix(world);
+      mesh.normals.reserve(count);
+      for (std::size_t v = 0; v < count; ++v) {
+        const glm::dvec3 nw = nm * glm::dvec3(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]);
+        const double len = glm::length(nw);
+        mesh.normals.emplace_back(len > 0.0 && std::isfinite(len) ? glm::vec3(nw / len) : glm::vec3(0.0f));
+      }
+    }
+    if (const auto uv = prim.attributes.find("TEXCOORD_0"); uv != prim.attributes.end()) {
+      std::size_t count = 0;
+      const auto uvs = read_accessor(uv->second, TINYGLTF_TYPE_VEC2, where + ".attributes.TEXCOORD_0", count);
+      if (count != n_vertices)
+        fail(where + ".attributes.TEXCOORD_0", "expected " + std::to_string(n_vertices) +
+                                                   " texture coordinates (one per position), got " + std::to_string(count));
+      mesh.uvs.reserve(count);
+      for (std::size_t v = 0; v < count; ++v)
+        mesh.uvs.emplace_back(static_cast<float>(uvs[2 * v]), static_cast<float>(uvs[2 * v + 1]));
+    }
+    if (prim.indices >= 0) {
+      std::size_t count = 0;
+      const std::string iw = where + ".indices";
+      if (static_cast<std::size_t>(prim.indices) < model_.accessors.size()) {
+        const int ct = model_.accessors[static_cast<std::size_t>(prim.indices)].componentType;
+        if (ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+            ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+          fail(iw, "expected indices of an unsigned integer component type, got component type " + std::to_string(ct));
+      }
+      const auto indices = read_accessor(prim.indices, TINYGLTF_TYPE_SCALAR, iw, count);
+      mesh.indices.reserve(count);
+      for (std::size_t k = 0; k < count; ++k) {
+        if (!(indices[k] < static_cast<double>(n_vertices)))
+          fail(iw, "index " + std::to_string(static_cast<std::uint64_t>(indices[k])) + " (element " +
+                       std::to_string(k) + ") is not below the vertex count " + std::to_string(n_vertices));
+        mesh.indices.push_back(static_cast<std::uint32_t>(indices[k]));
+      }
+    } else {
+      for (std::size_t v = 0; v < n_vertices; ++v) mesh.indices.push_back(static_cast<std::uint32_t>(v));
+    }
+    if (mesh.indices.size() % 3 != 0)
+      fail(prim.indices >= 0 ? where + ".indices" : where,
+           "expected a multiple of 3 vertices for TRIANGLES, got " + std::to_string(mesh.indices.size()));
+    if (mesh.indices.empty()) {
+      warn(where, "skipped: it has no triangles");
+      return;
+    }
+    // A mirroring transform turns counter-clockwise into clockwise: restore the front face.
+    if (glm::determinant(glm::dmat3(world)) < 0.0)
+      for (std::size_t t = 0; t < mesh.indices.size(); t += 3) std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
+    try {
+      mesh.validate();
+    } catch (const std::invalid_argument& e) {
+      fail(where, e.what());
+    }
+    const MaterialBinding& material = material_binding(prim.material, where);
+    ShapeDescription shape;
+    shape.geometry = std::move(mesh);
+    shape.material = material.name;
+    shape.emission = material.emission;
+    shape.two_sided = material.two_sided;
+    shape.key_path = source_.key_path + " (" + source_.name + ": " + node_where + ", " + where + ")";
+    scene_.shapes.push_back(std::move(shape));
+  }
+
+  // --- materials --------------------------------------------------------
+  static Rgb rgb_of(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
+  std::string material_key(int index) const {
+    const std::string base = "gltf:" + source_.name + ":";
+    if (index < 0) return base + "default";
+    const auto& name = model_.materials[static_cast<std::size_t>(index)].name;
+    const auto same = std::count_if(model_.materials.begin(), model_.materials.end(),
+                                    [&](const tinygltf::Material& m) { return m.name == name; });
+    return base + (!name.empty() && same == 1 ? name : std::to_string(index));
+  }
+
+  const MaterialBinding& material_binding(int index, const std::string& primitive_where) {
+    if (index >= 0 && static_cast<std::size_t>(index) >= model_.materials.size())
+      fail(primitive_where + ".material", "material " + std::to_string(index) + " is out of range (the file has " +
+                                              std::to_string(model_.materials.size()) + " materials)");
+    std::optional<MaterialBinding>& slot = index < 0 ? default_material_ : materials_[static_cast<std::size_t>(index)];
+    if (!slot) slot = make_material(index);
+    return *slot;
+  }
+
+  MaterialBinding make_material(int index) {
+    const tinygltf::Material fallback;  // glTF's default material
+    const tinygltf::Material& m = index < 0 ? fallback : model_.materials[static_cast<std::size_t>(index)];
+    const std::string where = index < 0 ? "default material" : at("materials", static_cast<std::size_t>(index));
+    MaterialBinding b;
+    b.name = material_key(index);
+    const auto& pbr = m.pbrMetallicRoughness;
+    // Factors.
+    if (pbr.baseColorFactor.size() != 4) fail(where + ".pbrMetallicRoughness.baseColorFactor", "expected 4 numbers");
+    for (std::size_t c = 0; c < 4; ++c)
+      if (!(pbr.baseColorFactor[c] >= 0.0 && pbr.baseColorFactor[c] <= 1.0))
+        fail(where + ".pbrMetallicRoughness.baseColorFactor", "expected components in [0, 1]");
+    if (!(pbr.metallicFactor >= 0.0 && pbr.metallicFactor <= 1.0))
+      fail(where + ".pbrMetallicRoughness.metallicFactor", "expected a number in [0, 1]");
+    if (!(pbr.roughnessFactor >= 0.0 && pbr.roughnessFactor <= 1.0))
+      fail(where + ".pbrMetallicRoughness.roughnessFactor", "expected a number in [0, 1]");
+    // What is ignored.
+    std::string textures;
+    const auto note = [&](int texture, const char* name) {
+      if (texture >= 0) textures += (textures.empty() ? "" : ", ") + std::string(name);
+    };
+    note(pbr.baseColorTexture.index, "baseColorTexture");
+    note(pbr.metallicRoughnessTexture.index, "metallicRoughnessTexture");
+    note(m.normalTexture.index, "normalTexture");
+    note(m.occlusionTexture.index, "occlusionTexture");
+    note(m.emissiveTexture.index, "emissiveTexture");
+    if (!textures.empty()) warn(where, "textures are ignored (" + textures + "); only the factors are used");
+    if (m.alphaMode != "OPAQUE") warn(where, "alphaMode " + m.alphaMode + " is ignored: the surface is opaque");
+    for (const auto& [name, value] : m.extensions)
+      if (name != kEmissiveStrengthExtension) warn(where, "the extension " + name + " is ignored");
+    // Reflection.
+    if (!scene_.materials.count(b.name)) {
+      std::shared_ptr<const Bsdf> bsdf;
+      try {
+        const Spectrum reflectance = rgb_reflectance_spectrum(rgb_of(pbr.baseColorFactor));
+        if (pbr.metallicFactor >= 0.5 && pbr.roughnessFactor < 0.1)
+          bsdf = std::make_shared<Mirror>(reflectance);
+        else
+          bsdf = std::make_shared<Lambert>(reflectance);
+      } catch (const std::invalid_argument& e) {
+        fail(where, e.what());
+      }
+      scene_.materials[b.name] = std::move(bsdf);
+    }
+    // Emission.
+    const std::vector<double> emissive_factor = m.emissiveFactor.empty() ? std::vector<double>(3, 0.0) : m.emissiveFactor;
+    if (emissive_factor.size() != 3) fail(where + ".emissiveFactor", "expected 3 numbers");
+    for (double c : emissive_factor)
+      if (!(c >= 0.0 && c <= 1.0)) fail(where + ".emissiveFactor", "expected components in [0, 1]");
+    double strength = 1.0;
+    if (const auto e = m.extensions.find(kEmissiveStrengthExtension); e != m.extensions.end()) {
+      const std::string ew = where + ".extensions." + kEmissiveStrengthExtension + ".emissiveStrength";
+      if (!e->second.IsObject()) fail(where + ".extensions." + kEmissiveStrengthExtension, "expected an object");
+      const tinygltf::Value& s = e->second.Get("emissiveStrength");
+      if (!s.IsNumber() && s.Type() != tinygltf::NULL_TYPE) fail(ew, "expected a number >= 0");
+      if (s.IsNumber()) strength = s.GetNumberAsDouble();
+      if (!(strength >= 0.0) || !std::isfinite(strength)) fail(ew, "expected a finite number >= 0");
+    }
+    const Rgb emissive = rgb_of(emissive_factor);
+    const double luminance = strength * luminance_of(emissive);
+    if (luminance > 0.0) {
+      try {
+        b.emission = scale_to_photometric(rgb_illuminant_spectrum(emissive), luminance);
+      } catch (const std::invalid_argument& e) {
+        fail(where + ".emissiveFactor", e.what());
+      }
+      b.two_sided = m.doubleSided;
+    }
+    return b;
+  }
+
+  // --- lights -----------------------------------------------------------
+  void add_light(const tinygltf::Value& ext, const glm::dmat4& world, const std::string& node_where) {
+    const std::string ew = node_where + ".extensions." + kLightsExtension;
+    if (!ext.IsObject() || !ext.Get("light").IsNumber()) fail(ew, "expected an object {\"light\": index}");
+    const int index = ext.Get("light").GetNumberAsInt();
+    if (index < 0 || static_cast<std::size_t>(index) >= model_.lights.size())
+      fail(ew + ".light", "light " + std::to_string(index) + " is out of range (the file has " +
+                              std::to_string(model_.lights.size()) + " KHR_lights_punctual lights)");
+    const tinygltf::Light& gl = model_.lights[static_cast<std::size_t>(index)];
+    const std::string lw = std::string("extensions.") + kLightsExtension + "." + at("lights", static_cast<std::size_t>(index));
+    Rgb colour{1.0, 1.0, 1.0};
+    if (!gl.color.empty()) {
+      if (gl.color.size() != 3) fail(lw + ".color", "expected 3 numbers");
+      for (double c : gl.color)
+        if (!(c >= 0.0) || !std::isfinite(c)) fail(lw + ".color", "expected components >= 0");
+      colour = rgb_of(gl.color);
+    }
+    if (!(gl.intensity >= 0.0) || !std::isfinite(gl.intensity)) fail(lw + ".intensity", "expected a finite number >= 0");
+    if (gl.range > 0.0) warn(lw + ".range", "ignored: light falls off with the inverse square of distance");
+    const double photometric = gl.intensity * luminance_of(colour);  // cd, or lx for a directional light
+    if (!(photometric > 0.0)) {
+      warn(lw, "skipped: it emits no light (intensity or colour zero)");
+      return;
+    }
+    LightDescription l;
+    l.key_path = source_.key_path + " (" + source_.name + ": " + node_where + ", " + lw + ")";
+    l.position = glm::vec3(transform_point(world, glm::dvec3(0.0)));
+    const glm::dvec3 axis = transform_direction(world, glm::dvec3(0.0, 0.0, -1.0));
+    if (!(glm::length(axis) > 0.0)) fail(node_where, "its transform collapses the light's direction (-Z) to zero");
+    l.direction = glm::vec3(glm::normalize(axis));
+    if (gl.type == "point") {
+      l.kind = LightDescription::Kind::point;
+    } else if (gl.type == "spot") {
+      l.kind = LightDescription::Kind::spot;
+      const double inner = gl.spot.innerConeAngle, outer = gl.spot.outerConeAngle;
+      if (!(outer > 0.0 && outer <= 0.5 * std::numbers::pi + 1e-9))
+        fail(lw + ".spot.outerConeAngle", "expected an angle in (0, pi/2] radians");
+      if (!(inner >= 0.0 && inner <= outer))
+        fail(lw + ".spot.innerConeAngle", "expected an angle in [0, outerConeAngle] radians");
+      l.cone_angle_deg = static_cast<float>(outer * 180.0 / std::numbers::pi);
+      l.falloff_start_deg = static_cast<float>(inner * 180.0 / std::numbers::pi);
+    } else if (gl.type == "directional") {
+      l.kind = LightDescription::Kind::directional;
+    } else {
+      fail(lw + ".type", "expected point, spot or directional, got \"" + gl.type + "\"");
+    }
+    try {
+      l.spectrum = scale_to_photometric(rgb_illuminant_spectrum(colour), photometric);
+    } catch (const std::invalid_argument& e) {
+      fail(lw, e.what());
+    }
+    scene_.lights.push_back(std::move(l));
+  }
+
+  const GltfSource& source_;
+  SceneDescription& scene_;
+  tinygltf::Model model_;
+  std::vector<std::optional<MaterialBinding>> materials_;
+  std::optional<MaterialBinding> default_material_;
+  bool camera_warned_ = false;
+};
+
+}  // namespace
+
+void import_gltf(const GltfSource& source, SceneDescription& scene) { Importer(source, scene).run(); }
+
+}  // namespace candela
