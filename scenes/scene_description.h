@@ -16,6 +16,7 @@
 #include "geometry/sphere.h"
 #include "geometry/triangle_mesh.h"
 #include "materials/bsdf.h"
+#include "scenes/probe_description.h"
 #include "spectral/spectrum.h"
 
 namespace candela {
@@ -44,9 +45,15 @@ struct ShapeDescription {
 };
 
 struct LightDescription {
-  enum class Kind { point, environment } kind = Kind::point;
-  glm::vec3 position{0.0f};
-  Spectrum spectrum;  // absolute: W sr^-1 nm^-1 (point) or W m^-2 sr^-1 nm^-1 (environment)
+  enum class Kind { point, environment, spot, directional } kind = Kind::point;
+  glm::vec3 position{0.0f};                  // point, spot
+  glm::vec3 direction{0.0f, -1.0f, 0.0f};    // spot: its axis; directional: the direction light travels
+  float cone_angle_deg = 45.0f;              // spot: half angle of the beam
+  float falloff_start_deg = 45.0f;           // spot: where the falloff to the cone's edge begins
+  float angular_diameter_deg = 0.0f;         // directional: 0 is a delta light
+  // Absolute: W sr^-1 nm^-1 (point; spot on its axis), W m^-2 nm^-1 on a
+  // perpendicular plane (directional) or W m^-2 sr^-1 nm^-1 (environment).
+  Spectrum spectrum;
   std::string key_path;
 };
 
@@ -57,6 +64,7 @@ struct SceneDescription {
   std::map<std::string, std::shared_ptr<const Bsdf>> materials;
   std::vector<ShapeDescription> shapes;
   std::vector<LightDescription> lights;
+  std::vector<ProbeDescription> probes;
   std::vector<std::string> warnings;
 };
 

@@ -1,14 +1,19 @@
 #include "scenes/scene_loader.h"
 
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 
+#include "lights/spot_light.h"
 #include "materials/lambert.h"
 #include "materials/mirror.h"
 #include "photometry/photometry.h"
+#include "scenes/gltf_loader.h"
 #include "scenes/json_reader.h"
+#include "scenes/probe_parser.h"
 #include "scenes/spectrum_parser.h"
+#include "scenes/transform.h"
 #include "spectral/cie_illuminants.h"
 #include "spectral/spectral_integration.h"
 #include "spectral/wavelength_range.h"
@@ -79,7 +84,7 @@ Spectrum absolute_spectrum(JsonObject& o, const Spectrum& shape,
   for (const auto& [k, d] : keys_and_divisors)
     if (k == key) divisor = d;
   const double value = o.number(key, NumberRange::non_negative()) / divisor;
-  const bool radiometric = key == "radiance" || key == "radiant_intensity" || key == "power";
+  const bool radiometric = key == "radiance" || key == "radiant_intensity" || key == "power" || key == "irradiance";
   try {
     if (radiometric) {
       // The spectrum integrated over the transported range equals the radiometric value.
@@ -132,7 +137,7 @@ ShapeDescription parse_shape(JsonObject o, const SceneDescription& scene) {
       m.validate();
       d.geometry = std::move(m);
     } else {
-      o.fail("type", "a shape type (rectangle, disk, sphere, mesh)");
+      o.fail("type", "a shape type (rectangle, disk, sphere, mesh, gltf)");
     }
   } catch (const std::invalid_argument& e) {
     throw SceneError(o.file() + ": " + o.path() + ": " + e.what());
@@ -170,11 +175,50 @@ LightDescription parse_light(JsonObject o) {
   } else if (type == "environment") {
     l.kind = LightDescription::Kind::environment;
     l.spectrum = absolute_spectrum(o, shape, {{"luminance", 1.0}, {"radiance", 1.0}});
+  } else if (type == "spot") {
+    l.kind = LightDescription::Kind::spot;
+    l.position = o.vec3("position");
+    l.direction = nonzero(o, "direction");
+    const double cone = o.number("cone_angle", {0.0, 180.0, true});
+    const double falloff = o.number_or("falloff_start", cone, {0.0, cone});
+    l.cone_angle_deg = static_cast<float>(cone);
+    l.falloff_start_deg = static_cast<float>(falloff);
+    constexpr double k = std::numbers::pi / 180.0;
+    // flux (lm) or power (W) of the beam: the axial intensity times the beam's solid angle.
+    const double beam = spot_beam_solid_angle(cone * k, falloff * k);
+    l.spectrum = absolute_spectrum(o, shape, {{"intensity", 1.0}, {"flux", beam}, {"radiant_intensity", 1.0}, {"power", beam}});
+  } else if (type == "directional") {
+    l.kind = LightDescription::Kind::directional;
+    l.direction = nonzero(o, "direction");
+    const double diameter = o.number_or("angular_diameter", 0.0, {0.0, 180.0});
+    if (diameter >= 180.0) o.fail("angular_diameter", "an angle in [0, 180) degrees");
+    l.angular_diameter_deg = static_cast<float>(diameter);
+    l.spectrum = absolute_spectrum(o, shape, {{"illuminance", 1.0}, {"irradiance", 1.0}});
   } else {
-    o.fail("type", "a light type (point, environment)");
+    o.fail("type", "a light type (point, spot, directional, environment)");
   }
   o.finish();
   return l;
+}
+
+// {"type": "gltf", "file": ..., "transform": {...}}: appends the file's shapes,
+// materials and lights (scenes/gltf_loader.h).
+void parse_gltf_shape(JsonObject o, SceneDescription& scene) {
+  o.string("type");
+  const std::string file = o.string("file");
+  if (file.empty()) o.fail("file", "the path of a .gltf or .glb file");
+  GltfSource source;
+  source.name = file;
+  source.key_path = o.path();
+  const std::filesystem::path p(file);
+  source.path = p.is_absolute() ? p.string() : (std::filesystem::path(o.file()).parent_path() / p).string();
+  if (auto t = o.optional_raw("transform")) source.placement = parse_transform(JsonObject(*t, o.key_path("transform"), o.file()));
+  o.finish();
+  import_gltf(source, scene);
+}
+
+bool is_gltf_shape(const nlohmann::json& j) {
+  return j.is_object() && j.contains("type") && j["type"].is_string() && j["type"].get<std::string>() == "gltf";
 }
 
 }  // namespace
@@ -208,8 +252,13 @@ SceneDescription parse_scene(const std::string& text, const std::string& file) {
   }
   if (top.has("shapes")) {
     const auto shapes = top.array("shapes");
-    for (std::size_t i = 0; i < shapes.size(); ++i)
-      scene.shapes.push_back(parse_shape(JsonObject(shapes[i], "shapes[" + std::to_string(i) + "]", file), scene));
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      JsonObject o(shapes[i], "shapes[" + std::to_string(i) + "]", file);
+      if (is_gltf_shape(shapes[i]))
+        parse_gltf_shape(std::move(o), scene);
+      else
+        scene.shapes.push_back(parse_shape(std::move(o), scene));
+    }
   } else {
     top.optional_raw("shapes");
   }
@@ -220,6 +269,20 @@ SceneDescription parse_scene(const std::string& text, const std::string& file) {
   } else {
     top.optional_raw("lights");
   }
+  if (top.has("probes")) {
+    const auto probes = top.array("probes");
+    for (std::size_t i = 0; i < probes.size(); ++i) {
+      scene.probes.push_back(parse_probe(JsonObject(probes[i], "probes[" + std::to_string(i) + "]", file)));
+      for (std::size_t j = 0; j < i; ++j)
+        if (scene.probes[j].name == scene.probes[i].name)
+          throw SceneError(file + ": probes[" + std::to_string(i) + "].name: expected a unique name, \"" +
+                           scene.probes[i].name + "\" is also probes[" + std::to_string(j) + "]");
+    }
+  } else {
+    top.optional_raw("probes");
+  }
+  // Free text for the reader of the file (provenance, notes).
+  if (const auto d = top.optional_raw("description"); d && !d->is_string()) top.fail("description", "a string");
   top.finish();
   return scene;
 }
