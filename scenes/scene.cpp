@@ -79,6 +79,9 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection se
         throw SceneError(d.file + ": " + l.key_path + ": " + e.what());
       }
       s->lights_.push_back(s->other_lights_.back().get());
+    } else if (l.kind == LightDescription::Kind::goniometric) {
+      s->shared_lights_.push_back(l.prebuilt);
+      s->lights_.push_back(l.prebuilt.get());
     } else {
       if (s->environment_) throw SceneError(d.file + ": " + l.key_path + ": expected at most one environment light");
       s->environment_ = std::make_unique<UniformEnvironment>(l.spectrum, centre, radius);

@@ -45,6 +45,7 @@ class Scene {
   std::vector<std::unique_ptr<AreaLight>> area_lights_;
   std::vector<std::unique_ptr<PointLight>> point_lights_;
   std::vector<std::unique_ptr<const Light>> other_lights_;  // spot, directional
+  std::vector<std::shared_ptr<const Light>> shared_lights_;  // built at load time (goniometric)
   std::unique_ptr<UniformEnvironment> environment_;
   std::vector<const Light*> lights_;
   LightSampler sampler_;

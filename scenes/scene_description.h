@@ -15,6 +15,7 @@
 #include "geometry/rectangle.h"
 #include "geometry/sphere.h"
 #include "geometry/triangle_mesh.h"
+#include "lights/light.h"
 #include "materials/bsdf.h"
 #include "scenes/probe_description.h"
 #include "spectral/spectrum.h"
@@ -45,7 +46,7 @@ struct ShapeDescription {
 };
 
 struct LightDescription {
-  enum class Kind { point, environment, spot, directional } kind = Kind::point;
+  enum class Kind { point, environment, spot, directional, goniometric } kind = Kind::point;
   glm::vec3 position{0.0f};                  // point, spot
   glm::vec3 direction{0.0f, -1.0f, 0.0f};    // spot: its axis; directional: the direction light travels
   float cone_angle_deg = 45.0f;              // spot: half angle of the beam
@@ -54,6 +55,8 @@ struct LightDescription {
   // Absolute: W sr^-1 nm^-1 (point; spot on its axis), W m^-2 nm^-1 on a
   // perpendicular plane (directional) or W m^-2 sr^-1 nm^-1 (environment).
   Spectrum spectrum;
+  // goniometric: built at load time from its IES or EULUMDAT file (immutable, shared).
+  std::shared_ptr<const Light> prebuilt;
   std::string key_path;
 };
 

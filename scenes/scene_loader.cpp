@@ -5,6 +5,9 @@
 #include <numbers>
 #include <sstream>
 
+#include "lights/eulumdat_file.h"
+#include "lights/goniometric_light.h"
+#include "lights/ies_file.h"
 #include "lights/spot_light.h"
 #include "materials/lambert.h"
 #include "materials/mirror.h"
@@ -160,6 +163,33 @@ ShapeDescription parse_shape(JsonObject o, const SceneDescription& scene) {
   return d;
 }
 
+// {"type": "goniometric", "file": "lamp.ies" | "lamp.ldt", "position": [...],
+//  "rotate": [rx, ry, rz] (degrees, R = Rz Ry Rx as in "transform"), "flux": lm (optional rescale)}.
+// The luminaire's nadir (gamma = 0) points along -y and C = 0 along +x before rotation.
+std::shared_ptr<const Light> parse_goniometric(JsonObject& o, const Spectrum& shape) {
+  const std::string file = o.string("file");
+  const std::filesystem::path p(file);
+  const std::string path = p.is_absolute() ? p.string() : (std::filesystem::path(o.file()).parent_path() / p).string();
+  const glm::vec3 position = o.vec3("position");
+  const glm::vec3 rotate = o.vec3_or("rotate", glm::vec3(0.0f));
+  const auto flux = o.optional_number("flux", NumberRange::positive());
+  const glm::dmat4 m = compose_transform(glm::dvec3(0.0), glm::dvec3(rotate), glm::dvec3(1.0));
+  const glm::mat3 rotation = glm::mat3(glm::dmat3(m));
+  std::string ext = p.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (!std::filesystem::exists(path)) o.fail("file", "an existing IES or EULUMDAT file (" + path + " not found)");
+  try {
+    if (ext == ".ies")
+      return std::make_shared<GoniometricLight>(GoniometricLight::from_ies(read_ies_file(path), position, rotation, shape, flux));
+    if (ext == ".ldt")
+      return std::make_shared<GoniometricLight>(
+          GoniometricLight::from_eulumdat(read_eulumdat_file(path), position, rotation, shape, flux));
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(o.file() + ": " + o.key_path("file") + ": " + e.what());
+  }
+  o.fail("file", "a file ending in .ies (IES LM-63) or .ldt (EULUMDAT)");
+}
+
 LightDescription parse_light(JsonObject o) {
   LightDescription l;
   l.key_path = o.path();
@@ -194,8 +224,11 @@ LightDescription parse_light(JsonObject o) {
     if (diameter >= 180.0) o.fail("angular_diameter", "an angle in [0, 180) degrees");
     l.angular_diameter_deg = static_cast<float>(diameter);
     l.spectrum = absolute_spectrum(o, shape, {{"illuminance", 1.0}, {"irradiance", 1.0}});
+  } else if (type == "goniometric") {
+    l.kind = LightDescription::Kind::goniometric;
+    l.prebuilt = parse_goniometric(o, spectrum_json ? shape : *cie_illuminant("A"));
   } else {
-    o.fail("type", "a light type (point, spot, directional, environment)");
+    o.fail("type", "a light type (point, spot, directional, environment, goniometric)");
   }
   o.finish();
   return l;
