@@ -40,6 +40,16 @@ class Bsdf {
   // The lambda is non-const so that a dispersive model can terminate the secondary wavelengths.
   virtual std::optional<BsdfSample> sample(const glm::vec3& wo, float u_lobe, const glm::vec2& u,
                                            SampledWavelengths& lambda) const = 0;
+  // The same for a particle carrying importance (photons, light tracing): wo is the
+  // direction the particle arrived from, wi the sampled direction it leaves in, and
+  // the weight multiplies its power. Reciprocal models need nothing else, so this
+  // defaults to sample(); a refractive interface overrides it, because radiance is
+  // scaled by 1/eta^2 across the boundary and importance is not (Veach 1997, ch. 5;
+  // pbrt-v4 section 9.5.2, "Non-Symmetric Scattering and Refraction").
+  virtual std::optional<BsdfSample> sample_importance(const glm::vec3& wo, float u_lobe, const glm::vec2& u,
+                                                      SampledWavelengths& lambda) const {
+    return sample(wo, u_lobe, u, lambda);
+  }
   // True if every lobe is a delta (no use in light sampling at this vertex).
   virtual bool is_specular() const { return false; }
   virtual std::string describe() const = 0;
