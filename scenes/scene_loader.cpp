@@ -9,11 +9,10 @@
 #include "lights/goniometric_light.h"
 #include "lights/ies_file.h"
 #include "lights/spot_light.h"
-#include "materials/lambert.h"
-#include "materials/mirror.h"
 #include "photometry/photometry.h"
 #include "scenes/gltf_loader.h"
 #include "scenes/json_reader.h"
+#include "scenes/material_parser.h"
 #include "scenes/probe_parser.h"
 #include "scenes/spectrum_parser.h"
 #include "scenes/transform.h"
@@ -52,26 +51,6 @@ RenderSettings parse_render(JsonObject o) {
   return r;
 }
 
-std::shared_ptr<const Bsdf> parse_material(JsonObject o) {
-  const std::string type = o.string("type");
-  std::shared_ptr<const Bsdf> result;
-  try {
-    if (type == "lambert") {
-      result = std::make_shared<Lambert>(
-          parse_spectrum(o.raw("reflectance"), SpectrumRole::reflectance, o.key_path("reflectance"), o.file()));
-    } else if (type == "mirror") {
-      const auto r = o.optional_raw("reflectance");
-      result = std::make_shared<Mirror>(
-          r ? parse_spectrum(*r, SpectrumRole::reflectance, o.key_path("reflectance"), o.file()) : constant_spectrum(1.0));
-    } else {
-      o.fail("type", "a material type (lambert, mirror)");
-    }
-  } catch (const std::invalid_argument& e) {
-    throw SceneError(o.file() + ": " + o.path() + ": " + e.what());
-  }
-  o.finish();
-  return result;
-}
 
 double integrate_over_range(const Spectrum& s) { return integrate(s, kLambdaMin, kLambdaMax); }
 
