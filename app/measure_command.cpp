@@ -1,0 +1,225 @@
+#include "app/measure_command.h"
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "candela/version.h"
+#include "imaging/atomic_file.h"
+#include "imaging/false_colour.h"
+#include "imaging/png_writer.h"
+#include "integrators/probe_runner.h"
+#include "scenes/scene_error.h"
+#include "scenes/scene_loader.h"
+
+namespace candela {
+namespace {
+
+struct MeasureOptions {
+  std::string scene;
+  std::optional<std::uint64_t> samples;
+  std::optional<double> rel_error, time_s;
+  std::uint64_t seed = 0;
+  int threads = 0;
+  std::string json, csv, false_colour, scale = "linear";
+};
+
+std::atomic<bool> g_measure_interrupted{false};
+extern "C" void on_measure_interrupt(int) { g_measure_interrupted = true; }
+
+struct PointStats {
+  double value, std_error;
+};
+
+nlohmann::ordered_json probe_json(const ProbeResult& r) {
+  const ProbeDescription& p = *r.probe;
+  const bool lum = p.kind == ProbeDescription::Kind::luminance;
+  nlohmann::ordered_json j;
+  j["name"] = p.name;
+  j["quantity"] = lum ? "luminance" : "illuminance";
+  j["unit"] = lum ? "cd/m2" : "lx";
+  const auto stats = [](const RunningStatistics& s) {
+    return nlohmann::ordered_json{{"value", s.mean()},
+                          {"std_error", s.standard_error()},
+                          {"ci95", {s.mean() - 1.959964 * s.standard_error(), s.mean() + 1.959964 * s.standard_error()}}};
+  };
+  std::uint64_t samples = 0;
+  for (const auto& pt : r.points) samples += pt.photopic.count();
+  if (p.kind == ProbeDescription::Kind::illuminance_grid) {
+    j["type"] = "illuminance_grid";
+    j["counts"] = {p.counts[0], p.counts[1]};
+    nlohmann::ordered_json points = nlohmann::ordered_json::array();
+    double lo = 1e300, hi = -1e300, sum = 0.0, var_sum = 0.0;
+    for (const auto& pt : r.points) {
+      nlohmann::ordered_json q = stats(pt.photopic);
+      q["position"] = {pt.position.x, pt.position.y, pt.position.z};
+      if (p.scotopic) q["scotopic_value"] = pt.scotopic.mean(), q["scotopic_std_error"] = pt.scotopic.standard_error();
+      points.push_back(q);
+      lo = std::min(lo, pt.photopic.mean()), hi = std::max(hi, pt.photopic.mean());
+      sum += pt.photopic.mean();
+      var_sum += pt.photopic.standard_error() * pt.photopic.standard_error();
+    }
+    const double n = static_cast<double>(r.points.size());
+    const double mean = sum / n;
+    j["value"] = mean;  // the grid's mean illuminance
+    j["std_error"] = std::sqrt(var_sum) / n;
+    j["ci95"] = {mean - 1.959964 * std::sqrt(var_sum) / n, mean + 1.959964 * std::sqrt(var_sum) / n};
+    j["min"] = lo, j["mean"] = mean, j["max"] = hi;
+    j["uniformity_u0"] = mean > 0 ? lo / mean : 0.0;
+    j["points"] = points;
+  } else {
+    j["type"] = lum ? "luminance" : "illuminance";
+    const auto s = stats(r.points[0].photopic);
+    j.update(s);
+    if (p.scotopic)
+      j["scotopic_value"] = r.points[0].scotopic.mean(), j["scotopic_std_error"] = r.points[0].scotopic.standard_error();
+  }
+  j["samples"] = samples;
+  j["time_s"] = r.time_s;
+  return j;
+}
+
+void print_table(const nlohmann::ordered_json& probes) {
+  std::cout << std::left << std::setw(20) << "probe" << std::setw(14) << "quantity" << std::right << std::setw(14)
+            << "value" << std::setw(12) << "std error" << "  unit    samples\n";
+  for (const auto& p : probes) {
+    std::cout << std::left << std::setw(20) << p["name"].get<std::string>() << std::setw(14)
+              << p["quantity"].get<std::string>() << std::right << std::setw(14) << std::setprecision(6)
+              << p["value"].get<double>() << std::setw(12) << std::setprecision(3) << p["std_error"].get<double>()
+              << "  " << std::left << std::setw(8) << p["unit"].get<std::string>() << p["samples"].get<std::uint64_t>()
+              << "\n";
+    if (p.contains("min"))
+      std::cout << "  grid " << p["counts"][0] << "x" << p["counts"][1] << ": min " << std::setprecision(6)
+                << p["min"].get<double>() << ", mean " << p["mean"].get<double>() << ", max " << p["max"].get<double>()
+                << ", U0 " << std::setprecision(3) << p["uniformity_u0"].get<double>() << "\n";
+  }
+}
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+  write_file_atomically(path, "output", [&](const std::filesystem::path& temp) {
+    std::ofstream out(temp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + path);
+  });
+}
+
+std::string csv_of(const nlohmann::ordered_json& probes) {
+  std::ostringstream s;
+  s << std::setprecision(10) << "name,quantity,unit,point,x,y,z,value,std_error,ci95_low,ci95_high,samples\n";
+  for (const auto& p : probes) {
+    if (p.contains("points")) {
+      int k = 0;
+      for (const auto& q : p["points"])
+        s << p["name"].get<std::string>() << "," << p["quantity"].get<std::string>() << "," << p["unit"].get<std::string>()
+          << "," << k++ << "," << q["position"][0] << "," << q["position"][1] << "," << q["position"][2] << ","
+          << q["value"].get<double>() << "," << q["std_error"].get<double>() << "," << q["ci95"][0] << "," << q["ci95"][1]
+          << "," << p["samples"].get<std::uint64_t>() / p["points"].size() << "\n";
+    } else {
+      s << p["name"].get<std::string>() << "," << p["quantity"].get<std::string>() << "," << p["unit"].get<std::string>()
+        << ",,,,," << p["value"].get<double>() << "," << p["std_error"].get<double>() << "," << p["ci95"][0] << ","
+        << p["ci95"][1] << "," << p["samples"].get<std::uint64_t>() << "\n";
+    }
+  }
+  return s.str();
+}
+
+int run(const MeasureOptions& opt) {
+  const SceneDescription d = load_scene_file(opt.scene);
+  if (d.probes.empty()) throw SceneError(d.file + ": probes: expected at least one probe to measure");
+  const auto scene = Scene::build(d);
+  for (const auto& w : scene->warnings()) std::cerr << "candela measure: warning: " << w << "\n";
+  ProbeRunSettings s;
+  s.samples = opt.samples.value_or(opt.rel_error ? 1024 : 16384);
+  s.rel_error = opt.rel_error;
+  s.time_limit_s = opt.time_s.value_or(0.0);
+  if (opt.rel_error && !opt.time_s && !opt.samples) s.max_samples = 1ull << 32;
+  s.seed = opt.seed;
+  s.threads = opt.threads;
+  s.tracer.max_depth = d.render.max_depth;
+  s.cancel = &g_measure_interrupted;
+  g_measure_interrupted = false;
+  auto previous = std::signal(SIGINT, on_measure_interrupt);
+  const ProbeRun run = run_probes(*scene, d.probes, s);
+  std::signal(SIGINT, previous);
+
+  nlohmann::ordered_json out;
+  out["probes"] = nlohmann::ordered_json::array();
+  for (const auto& r : run.probes) out["probes"].push_back(probe_json(r));
+  out["run"] = {{"integrator", "path tracer (next-event estimation to every light + MIS hemisphere sampling)"},
+                {"seed", opt.seed},
+                {"total_time_s", run.total_time_s},
+                {"stopped_early", run.stopped_early},
+                {"converged", run.converged},
+                {"candela_version", kVersion},
+                {"scene", d.file}};
+  if (opt.rel_error) out["run"]["rel_error_target"] = *opt.rel_error;
+  print_table(out["probes"]);
+  if (run.stopped_early) std::cerr << "candela measure: stopped early (time limit or Ctrl-C); the figures above are what was computed\n";
+  if (opt.rel_error && !run.converged) std::cerr << "candela measure: warning: not every probe reached the requested relative error\n";
+  if (!opt.json.empty()) write_text_atomically(opt.json, out.dump(2) + "\n");
+  if (!opt.csv.empty()) write_text_atomically(opt.csv, csv_of(out["probes"]));
+  if (!opt.false_colour.empty()) {
+    const std::filesystem::path base(opt.false_colour);
+    int grids = 0;
+    for (const auto& r : run.probes) grids += r.probe->kind == ProbeDescription::Kind::illuminance_grid;
+    if (grids == 0) std::cerr << "candela measure: warning: no illuminance_grid probe, no false-colour map written\n";
+    for (const auto& r : run.probes) {
+      if (r.probe->kind != ProbeDescription::Kind::illuminance_grid) continue;
+      std::vector<double> v;
+      // Row 0 at the top of the picture: the far end of edge2.
+      for (int b = r.probe->counts[1] - 1; b >= 0; --b)
+        for (int a = 0; a < r.probe->counts[0]; ++a)
+          v.push_back(r.points[static_cast<std::size_t>(b * r.probe->counts[0] + a)].photopic.mean());
+      FalseColourOptions fo;
+      fo.scale = opt.scale == "log" ? FalseColourScale::logarithmic : FalseColourScale::linear;
+      const auto path = grids == 1 ? base : base.parent_path() / (base.stem().string() + "-" + r.probe->name + base.extension().string());
+      write_png(path, false_colour_map(v, r.probe->counts[0], r.probe->counts[1], fo), {{"candela.probe", r.probe->name}});
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_measure_command(CLI::App& app, int& exit_code) {
+  auto opt = std::make_shared<MeasureOptions>();
+  CLI::App* cmd = app.add_subcommand("measure", "Estimate every probe of a scene: lux and cd/m2 with standard errors");
+  cmd->add_option("scene", opt->scene, "Scene file (JSON) with \"probes\"")->required();
+  cmd->add_option("--samples", opt->samples, "Samples per probe point (default 16384; with --rel-error a minimum)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--rel-error", opt->rel_error, "Continue until every standard error is below this fraction of its value")
+      ->check(CLI::Range(1e-9, 1.0));
+  cmd->add_option("--time", opt->time_s, "Stop after this many seconds")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--threads", opt->threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
+  cmd->add_option("--json", opt->json, "Write the results as JSON");
+  cmd->add_option("--csv", opt->csv, "Write the results as CSV (one row per probe or grid point)");
+  cmd->add_option("--false-colour", opt->false_colour, "Write each illuminance grid as a false-colour PNG with a legend in lux");
+  cmd->add_option("--scale", opt->scale, "False-colour scale")->check(CLI::IsMember({"linear", "log"}))->capture_default_str();
+  cmd->callback([opt, &exit_code] {
+    try {
+      exit_code = run(*opt);
+    } catch (const SceneError& e) {
+      std::cerr << "candela measure: " << e.what() << "\n";
+      exit_code = 2;
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "candela measure: " << e.what() << "\n";
+      exit_code = 2;
+    } catch (const std::exception& e) {
+      std::cerr << "candela measure: " << e.what() << "\n";
+      exit_code = 1;
+    }
+  });
+}
+
+}  // namespace candela

@@ -1,0 +1,121 @@
+#include "integrators/probe_estimator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+
+#include "geometry/frame.h"
+#include "geometry/ray_offset.h"
+#include "lights/area_light.h"
+#include "lights/cie_overcast_sky.h"
+#include "lights/uniform_environment.h"
+#include "materials/hemisphere_sampling.h"
+#include "photometry/photometry.h"
+
+namespace candela {
+namespace {
+
+ProbeValue photometric(const SampledSpectrum& s, const SampledWavelengths& lambda) {
+  return {estimate_photometric(s, lambda, Vision::photopic), estimate_photometric(s, lambda, Vision::scotopic)};
+}
+
+// A bound of the rounding error of a point's coordinates: 1e-6 of their magnitude, at least 1e-7 m.
+float position_error(const glm::vec3& p) {
+  return 1e-6f * std::max({1e-1f, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+}
+
+}  // namespace
+
+ProbeEstimator::ProbeEstimator(const Scene& scene, PathTracerSettings settings, WavelengthStrategy wavelengths)
+    : scene_(scene), tracer_(scene, settings), wavelengths_(wavelengths) {}
+
+float ProbeEstimator::light_pdf(const Light& light, const LightSampleContext& ctx, const glm::vec3& wi,
+                                const SurfaceHit* hit) const {
+  if (light.is_delta()) return 0.0f;
+  if (const auto* area = dynamic_cast<const AreaLight*>(&light))
+    return hit && hit->shape_index == area->shape_index() ? area->pdf_li(ctx, hit->position, hit->geometric_normal) : 0.0f;
+  if (hit) return 0.0f;  // lights at infinity are reached only by escaping rays
+  if (const auto* env = dynamic_cast<const UniformEnvironment*>(&light)) return env->pdf_li(ctx, wi);
+  if (const auto* sky = dynamic_cast<const CieOvercastSky*>(&light)) return sky->pdf_li(ctx, wi);
+  return 0.0f;
+}
+
+ProbeValue ProbeEstimator::illuminance(const glm::vec3& p, const glm::vec3& n, SampleStream& stream) const {
+  SampledWavelengths lambda = SampledWavelengths::sample(wavelengths_, stream.wavelength_u());
+  const LightSampleContext ctx{p, n};
+  SampledSpectrum e(0.0f);
+
+  // Next-event estimation to every light (no selection: each is sampled once).
+  for (const Light* light : scene_.lights()) {
+    const auto ls = light->sample_li(ctx, stream.next_2d(), lambda);
+    if (!ls || !(ls->pdf > 0.0f)) continue;
+    const float c = glm::dot(ls->wi, n);
+    if (c <= 0.0f) continue;
+    Ray shadow;
+    shadow.origin = offset_ray_origin(p, n, position_error(p), ls->wi);
+    shadow.direction = ls->wi;
+    shadow.tmax = std::isinf(ls->distance) ? INFINITY : glm::length(ls->p_light - shadow.origin) * (1.0f - kShadowEpsilon);
+    if (scene_.geometry().occluded(shadow)) continue;
+    const float w = ls->delta ? 1.0f : power_heuristic(ls->pdf, cosine_hemisphere_pdf(c));
+    e += ls->radiance * (c * w / ls->pdf);
+  }
+
+  // One cosine-weighted hemisphere ray: indirect light, and the direct light
+  // it happens to reach, MIS-weighted against the light samples above.
+  const glm::vec3 local = sample_cosine_hemisphere(stream.pixel_offset());  // stratified over the samples
+  const float pdf = cosine_hemisphere_pdf(local.z);
+  if (pdf > 0.0f) {
+    const Frame frame = Frame::from_normal(n);
+    Ray ray;
+    ray.direction = glm::normalize(frame.to_world(local));
+    ray.origin = offset_ray_origin(p, n, position_error(p), ray.direction);
+    // What the path tracer returns counts the first emitter with weight 1;
+    // replace that by its MIS weight.
+    SampledSpectrum l = tracer_.radiance(ray, lambda, stream);
+    const auto hit = scene_.geometry().intersect(ray);
+    SampledSpectrum le(0.0f);
+    float light_pdf_sum_sq = 0.0f;
+    if (hit) {
+      const ShapeBinding& b = scene_.binding(hit->shape_index);
+      if (b.emitter) {
+        le = b.emitter->radiance(hit->geometric_normal, -ray.direction, lambda);
+        const float q = light_pdf(*b.emitter, ctx, ray.direction, &*hit);
+        light_pdf_sum_sq = q * q;
+      }
+    } else {
+      for (const Light* light : scene_.lights()) {
+        if (const auto* env = dynamic_cast<const UniformEnvironment*>(light)) le += env->radiance(lambda);
+        else if (const auto* sky = dynamic_cast<const CieOvercastSky*>(light)) le += sky->radiance(ray.direction, lambda);
+        else continue;
+        const float q = light_pdf(*light, ctx, ray.direction, nullptr);
+        light_pdf_sum_sq += q * q;
+      }
+    }
+    if (!le.is_black()) {
+      const float w = pdf * pdf / (pdf * pdf + light_pdf_sum_sq);
+      l -= le * (1.0f - w);
+    }
+    e += l * (local.z / pdf);
+  }
+  return photometric(e, lambda);
+}
+
+ProbeValue ProbeEstimator::luminance(const glm::vec3& p, const glm::vec3& direction, float aperture_rad,
+                                     SampleStream& stream) const {
+  SampledWavelengths lambda = SampledWavelengths::sample(wavelengths_, stream.wavelength_u());
+  // Uniform over the cone of half-angle aperture around -direction... the probe
+  // looks along `direction`, so the light it sees travels along -direction.
+  const glm::vec2 u = stream.pixel_offset();
+  const float cos_max = std::cos(aperture_rad);
+  const float z = 1.0f - u.x * (1.0f - cos_max);
+  const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+  const float phi = 2.0f * std::numbers::pi_v<float> * u.y;
+  const Frame frame = Frame::from_normal(direction);
+  Ray ray;
+  ray.direction = glm::normalize(frame.to_world({r * std::cos(phi), r * std::sin(phi), z}));
+  ray.origin = p;
+  return photometric(tracer_.radiance(ray, lambda, stream), lambda);
+}
+
+}  // namespace candela

@@ -1,0 +1,49 @@
+#pragma once
+// One-sample estimators of what probes measure, in photometric units:
+//
+//  * illuminance (lx) at a point with a normal, E = integral of L cos over the
+//    hemisphere: next-event estimation to EVERY light plus one cosine-weighted
+//    hemisphere ray (which brings indirect light, traced with the path tracer),
+//    the direct part of both strategies combined by MIS (power heuristic);
+//  * luminance (cd/m^2): the mean radiance arriving at a point from within a
+//    cone of directions (uniform in solid angle), converted with V and K_m.
+//
+// A probe point exactly on a surface measures the light arriving at that
+// surface: its rays start from the point moved off the surface along the
+// normal by a bound of float rounding error (geometry/ray_offset.h), about
+// 1e-6 of the coordinates' magnitude, so the surface neither shadows nor
+// occludes the probe.
+
+#include <glm/vec3.hpp>
+
+#include "integrators/path_tracer.h"
+#include "integrators/sample_stream.h"
+#include "scenes/scene.h"
+
+namespace candela {
+
+struct ProbeValue {
+  double photopic = 0.0;  // lx or cd/m^2
+  double scotopic = 0.0;  // the same with V'(lambda) and K'_m
+};
+
+class ProbeEstimator {
+ public:
+  ProbeEstimator(const Scene& scene, PathTracerSettings settings,
+                 WavelengthStrategy wavelengths = WavelengthStrategy::visible);
+
+  ProbeValue illuminance(const glm::vec3& p, const glm::vec3& n, SampleStream& stream) const;
+  ProbeValue luminance(const glm::vec3& p, const glm::vec3& direction, float aperture_rad, SampleStream& stream) const;
+
+ private:
+  // The solid-angle pdf with which light.sample_li(ctx) returns direction wi
+  // (hitting `hit` if not null, or escaping); 0 for delta lights.
+  float light_pdf(const Light& light, const LightSampleContext& ctx, const glm::vec3& wi,
+                  const SurfaceHit* hit) const;
+
+  const Scene& scene_;
+  PathTracer tracer_;
+  WavelengthStrategy wavelengths_;
+};
+
+}  // namespace candela

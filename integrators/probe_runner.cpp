@@ -1,0 +1,117 @@
+#include "integrators/probe_runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+namespace candela {
+namespace {
+
+struct Point {
+  std::size_t probe = 0, index = 0;
+  glm::vec3 position{0.0f}, normal{0.0f}, direction{0.0f};
+  float aperture = 0.0f;
+  bool luminance = false;
+};
+
+}  // namespace
+
+ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& probes, const ProbeRunSettings& settings) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
+  std::unique_ptr<tbb::global_control> limit;
+  if (settings.threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  static_cast<std::size_t>(settings.threads));
+  ProbeRun run;
+  std::vector<Point> points;
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    const ProbeDescription& p = probes[i];
+    ProbeResult r;
+    r.probe = &p;
+    if (p.kind == ProbeDescription::Kind::illuminance_grid) {
+      for (int b = 0; b < p.counts[1]; ++b)
+        for (int a = 0; a < p.counts[0]; ++a) {
+          Point q;
+          q.probe = i, q.index = r.points.size();
+          q.position = p.corner + p.edge1 * ((a + 0.5f) / static_cast<float>(p.counts[0])) +
+                       p.edge2 * ((b + 0.5f) / static_cast<float>(p.counts[1]));
+          q.normal = p.normal;
+          points.push_back(q);
+          r.points.push_back({q.position, {}, {}});
+        }
+    } else {
+      Point q;
+      q.probe = i, q.position = p.position, q.normal = p.normal, q.direction = p.direction;
+      q.luminance = p.kind == ProbeDescription::Kind::luminance;
+      q.aperture = p.aperture_deg * std::numbers::pi_v<float> / 180.0f;
+      points.push_back(q);
+      r.points.push_back({q.position, {}, {}});
+    }
+    run.probes.push_back(std::move(r));
+  }
+  const ProbeEstimator estimator(scene, settings.tracer);
+  std::vector<double> probe_time(probes.size(), 0.0);
+  const auto stop_now = [&] {
+    return (settings.cancel && settings.cancel->load()) ||
+           (settings.time_limit_s > 0.0 && elapsed() > settings.time_limit_s);
+  };
+  // Rounds of a batch of samples for every point not yet done.
+  std::uint64_t done = 0;
+  std::uint64_t batch = 1024;
+  std::vector<bool> active(points.size(), true);
+  while (true) {
+    // Without a relative-error target, stop exactly at the requested count.
+    const std::uint64_t goal = settings.rel_error ? settings.max_samples : std::min(settings.samples, settings.max_samples);
+    const std::uint64_t target = std::min(goal, done + batch);
+    std::vector<std::size_t> work;
+    for (std::size_t k = 0; k < points.size(); ++k)
+      if (active[k]) work.push_back(k);
+    if (work.empty()) break;
+    std::vector<double> point_time(points.size(), 0.0);
+    tbb::parallel_for(std::size_t{0}, work.size(), [&](std::size_t w) {
+      const Point& q = points[work[w]];
+      const auto t0 = clock::now();
+      ProbePointResult& out = run.probes[q.probe].points[q.index];
+      const std::uint64_t key = (static_cast<std::uint64_t>(q.probe) << 32) | q.index;
+      for (std::uint64_t s = done; s < target; ++s) {
+        SampleStream stream(settings.seed, key, s);
+        const ProbeValue v = q.luminance ? estimator.luminance(q.position, q.direction, q.aperture, stream)
+                                         : estimator.illuminance(q.position, q.normal, stream);
+        out.photopic.add(std::isfinite(v.photopic) ? v.photopic : 0.0);
+        out.scotopic.add(std::isfinite(v.scotopic) ? v.scotopic : 0.0);
+      }
+      point_time[work[w]] = std::chrono::duration<double>(clock::now() - t0).count();
+    });
+    for (std::size_t k = 0; k < points.size(); ++k) probe_time[points[k].probe] += point_time[k];
+    done = target;
+    if (stop_now()) {
+      run.stopped_early = true;
+      break;
+    }
+    bool all_done = true;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const auto& st = run.probes[points[k].probe].points[points[k].index].photopic;
+      bool ok = done >= settings.samples;
+      if (settings.rel_error) ok = ok && st.standard_error() <= *settings.rel_error * std::abs(st.mean());
+      active[k] = !ok && done < settings.max_samples;
+      all_done = all_done && !active[k];
+    }
+    if (all_done) break;
+    batch = std::min<std::uint64_t>(batch * 2, 1 << 20);
+  }
+  for (std::size_t i = 0; i < probes.size(); ++i) run.probes[i].time_s = probe_time[i];
+  if (settings.rel_error) {
+    for (const auto& r : run.probes)
+      for (const auto& pt : r.points)
+        run.converged = run.converged && pt.photopic.standard_error() <= *settings.rel_error * std::abs(pt.photopic.mean());
+  }
+  run.total_time_s = elapsed();
+  return run;
+}
+
+}  // namespace candela

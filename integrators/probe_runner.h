@@ -1,0 +1,51 @@
+#pragma once
+// Estimates every probe of a scene to a stopping rule (a number of samples,
+// a relative standard error, a time budget), in parallel, deterministically
+// for a given seed: sample i of probe point k always uses the same random
+// numbers, whatever the thread count.
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "integrators/probe_estimator.h"
+#include "integrators/running_statistics.h"
+#include "scenes/probe_description.h"
+#include "scenes/scene.h"
+
+namespace candela {
+
+struct ProbeRunSettings {
+  std::uint64_t samples = 16384;        // per probe point (a minimum when rel_error is set)
+  std::optional<double> rel_error;      // continue until std_error <= rel_error * value for every point
+  double time_limit_s = 0.0;            // 0: none
+  std::uint64_t max_samples = 1ull << 40;
+  std::uint64_t seed = 0;
+  int threads = 0;
+  PathTracerSettings tracer;
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+struct ProbePointResult {
+  glm::vec3 position{0.0f};
+  RunningStatistics photopic, scotopic;
+};
+
+struct ProbeResult {
+  const ProbeDescription* probe = nullptr;
+  std::vector<ProbePointResult> points;  // one, or the grid's cells (row-major along edge1 then edge2)
+  double time_s = 0.0;
+};
+
+struct ProbeRun {
+  std::vector<ProbeResult> probes;
+  double total_time_s = 0.0;
+  bool stopped_early = false;  // time limit or cancel reached before the target
+  bool converged = true;       // rel_error met (true when not requested)
+};
+
+ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& probes, const ProbeRunSettings& settings);
+
+}  // namespace candela
