@@ -53,7 +53,7 @@ nlohmann::json describe(const SceneDescription& d, const Scene& scene) {
   j["lights"] = lights;
   j["total_luminous_flux_lm"] = total_flux;
   j["has_specular_surfaces"] = scene.has_specular();
-  j["has_dispersive_materials"] = false;  // no dispersive model exists yet
+  j["has_dispersive_materials"] = scene.has_dispersion();
   j["camera"] = d.camera ? nlohmann::json{{"resolution", {d.camera->width, d.camera->height}}, {"fov_deg", d.camera->fov_deg}}
                          : nlohmann::json(nullptr);
   j["render"] = {{"spp", d.render.spp}, {"max_depth", d.render.max_depth}, {"seed", d.render.seed}};
@@ -63,7 +63,8 @@ nlohmann::json describe(const SceneDescription& d, const Scene& scene) {
   if (d.camera) builds.push_back("film " + std::to_string(d.camera->width) + "x" + std::to_string(d.camera->height));
   else skips.push_back("image (the scene has no camera)");
   if (!scene.has_specular()) skips.push_back("caustic paths: no specular surface");
-  skips.push_back("wavelength-dependent paths: no dispersive material");
+  if (!scene.has_dispersion()) skips.push_back("wavelength-dependent paths: no dispersive material");
+  else builds.push_back("hero-wavelength paths: a dispersive material terminates the secondary wavelengths");
   j["builds"] = builds;
   j["skips"] = skips;
   j["warnings"] = scene.warnings();
@@ -82,7 +83,7 @@ void print_text(const nlohmann::json& j) {
     std::cout << "  " << l["light"].get<std::string>() << ": " << l["luminous_flux_lm"].get<double>() << " lm\n";
   std::cout << "total luminous flux " << j["total_luminous_flux_lm"].get<double>() << " lm\n";
   std::cout << "specular surfaces   " << (j["has_specular_surfaces"].get<bool>() ? "yes" : "no") << "\n";
-  std::cout << "dispersion          no\n";
+  std::cout << "dispersion          " << (j["has_dispersive_materials"].get<bool>() ? "yes" : "no") << "\n";
   std::cout << "builds\n";
   for (const auto& b : j["builds"]) std::cout << "  " << b.get<std::string>() << "\n";
   std::cout << "skips\n";

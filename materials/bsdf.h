@@ -52,6 +52,8 @@ class Bsdf {
   }
   // True if every lobe is a delta (no use in light sampling at this vertex).
   virtual bool is_specular() const { return false; }
+  // True if sampling may depend on the hero wavelength (dispersion).
+  virtual bool is_dispersive() const { return false; }
   virtual std::string describe() const = 0;
 };
 

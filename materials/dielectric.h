@@ -41,6 +41,7 @@ class Dielectric final : public Bsdf {
   std::string describe() const override;
 
   const IndexOfRefraction& ior() const { return ior_; }
+  bool is_dispersive() const override { return ior_.dispersive(); }
 
  private:
   std::optional<BsdfSample> sample_mode(const glm::vec3& wo, float u_lobe, SampledWavelengths& lambda,

@@ -52,6 +52,7 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection se
       s->materials_.push_back(m);
       b.bsdf = m.get();
       s->has_specular_ = s->has_specular_ || m->is_specular();
+      s->has_dispersion_ = s->has_dispersion_ || m->is_dispersive();
     }
     if (shape.emission) {
       s->area_lights_.push_back(

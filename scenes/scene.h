@@ -33,6 +33,7 @@ class Scene {
   // The environment, if any (hit by rays that escape).
   const UniformEnvironment* environment() const { return environment_.get(); }
   bool has_specular() const { return has_specular_; }
+  bool has_dispersion() const { return has_dispersion_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
   // For MIS: the index of a light in light_sampler().
   std::size_t light_index(const Light* light) const;
@@ -50,6 +51,7 @@ class Scene {
   std::vector<const Light*> lights_;
   LightSampler sampler_;
   bool has_specular_ = false;
+  bool has_dispersion_ = false;
   std::vector<std::string> warnings_;
 };
 
