@@ -18,6 +18,7 @@
 #include <set>
 #include <sstream>
 
+#include "materials/dielectric.h"
 #include "materials/lambert.h"
 #include "materials/mirror.h"
 #include "photometry/photometry.h"
@@ -31,6 +32,9 @@ namespace {
 
 constexpr const char* kLightsExtension = "KHR_lights_punctual";
 constexpr const char* kEmissiveStrengthExtension = "KHR_materials_emissive_strength";
+constexpr const char* kIorExtension = "KHR_materials_ior";
+constexpr const char* kTransmissionExtension = "KHR_materials_transmission";
+constexpr const char* kDispersionExtension = "KHR_materials_dispersion";
 
 // Textures are ignored: do not decode any image.
 bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
@@ -108,7 +112,8 @@ class Importer {
   }
 
   void check_required_extensions() {
-    static const std::set<std::string> supported{kLightsExtension, kEmissiveStrengthExtension, "KHR_mesh_quantization",
+    static const std::set<std::string> supported{kLightsExtension, kEmissiveStrengthExtension, kIorExtension,
+                                                 kTransmissionExtension, kDispersionExtension, "KHR_mesh_quantization",
                                                  "KHR_texture_transform"};
     for (const auto& e : model_.extensionsRequired)
       if (!supported.count(e)) fail("extensionsRequired", "requires the extension " + e + ", which Candela does not support");
@@ -423,13 +428,33 @@ class Importer {
     if (!textures.empty()) warn(where, "textures are ignored (" + textures + "); only the factors are used");
     if (m.alphaMode != "OPAQUE") warn(where, "alphaMode " + m.alphaMode + " is ignored: the surface is opaque");
     for (const auto& [name, value] : m.extensions)
-      if (name != kEmissiveStrengthExtension) warn(where, "the extension " + name + " is ignored");
+      if (name != kEmissiveStrengthExtension && name != kIorExtension && name != kTransmissionExtension &&
+          name != kDispersionExtension)
+        warn(where, "the extension " + name + " is ignored");
+    // KHR_materials_ior (default 1.5), KHR_materials_transmission, KHR_materials_dispersion.
+    const auto extension_number = [&](const char* ext, const char* key, double fallback, double lo, double hi) {
+      const auto e = m.extensions.find(ext);
+      if (e == m.extensions.end()) return fallback;
+      const std::string ew = where + ".extensions." + ext + "." + key;
+      if (!e->second.IsObject()) fail(where + ".extensions." + ext, "expected an object");
+      const tinygltf::Value& v = e->second.Get(key);
+      if (v.Type() == tinygltf::NULL_TYPE) return fallback;
+      if (!v.IsNumber()) fail(ew, "expected a number");
+      const double x = v.GetNumberAsDouble();
+      if (!(x >= lo && x <= hi)) fail(ew, "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      return x;
+    };
+    const double ior = extension_number(kIorExtension, "ior", 1.5, 1.0, 10.0);
+    const double transmission = extension_number(kTransmissionExtension, "transmissionFactor", 0.0, 0.0, 1.0);
+    const double dispersion = extension_number(kDispersionExtension, "dispersion", 0.0, 0.0, 1e6);
     // Reflection.
     if (!scene_.materials.count(b.name)) {
       std::shared_ptr<const Bsdf> bsdf;
       try {
         const Spectrum reflectance = rgb_reflectance_spectrum(rgb_of(pbr.baseColorFactor));
-        if (pbr.metallicFactor >= 0.5 && pbr.roughnessFactor < 0.1)
+        if (transmission >= 0.5 && pbr.metallicFactor < 0.5)
+          bsdf = std::make_shared<Dielectric>(IndexOfRefraction::from_gltf(ior, dispersion));
+        else if (pbr.metallicFactor >= 0.5 && pbr.roughnessFactor < 0.1)
           bsdf = std::make_shared<Mirror>(reflectance);
         else
           bsdf = std::make_shared<Lambert>(reflectance);
