@@ -45,7 +45,7 @@ CameraDescription parse_camera(JsonObject o) {
 RenderSettings parse_render(JsonObject o) {
   RenderSettings r;
   r.spp = o.integer_or("spp", r.spp, 1, 1 << 24);
-  r.max_depth = o.integer_or("max_depth", r.max_depth, 1, 1024);
+  r.max_depth = o.integer_or("max_depth", r.max_depth, 1, 1000000);
   r.seed = static_cast<std::uint64_t>(o.integer_or("seed", 0, 0, 2147483647));
   o.finish();
   return r;

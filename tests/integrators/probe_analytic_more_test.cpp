@@ -1,0 +1,127 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "integrators/probe_runner.h"
+#include "scenes/scene_loader.h"
+
+namespace candela {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Runs the probes of a scene and prints each with the exact value (the figures quoted in the issue's note).
+ProbeRun measure(const std::string& json, std::uint64_t samples, const std::string& file = "probes.json") {
+  const SceneDescription d = parse_scene(json, file);
+  const auto scene = Scene::build(d);
+  ProbeRunSettings s;
+  s.samples = samples;
+  s.seed = 3;
+  s.tracer.max_depth = d.render.max_depth;
+  return run_probes(*scene, d.probes, s);
+}
+
+void check(const ProbeRun& run, std::size_t probe, double exact, double bias, double max_rel_sigma, const char* what) {
+  const auto& st = run.probes[probe].points[0].photopic;
+  std::printf("%-28s exact %12.6g  estimate %12.6g  std_error %10.3g  samples %8llu  time %.3f s\n", what, exact,
+              st.mean(), st.standard_error(), static_cast<unsigned long long>(st.count()), run.probes[probe].time_s);
+  EXPECT_LT(std::abs(st.mean() - exact), 4.0 * st.standard_error() + bias) << what << ": " << st.mean() << " vs " << exact;
+  EXPECT_LT(st.standard_error(), max_rel_sigma * exact) << what;
+}
+
+// 4. Integrating sphere: radius R, reflectance rho, an isotropic source of flux Phi at the centre. On the wall
+//    E = Phi / (4 pi R^2) (direct) + rho Phi / (4 pi R^2 (1 - rho)) (indirect) = Phi / (4 pi R^2 (1 - rho)).
+//    Unbiased at any depth: Russian roulette, no truncation (max_depth 100000).
+TEST(ProbeAnalytic, IntegratingSphere) {
+  for (double rho : {0.5, 0.9}) {
+    char json[1024];
+    std::snprintf(json, sizeof json, R"({
+      "render": {"max_depth": 100000},
+      "materials": {"wall": {"type": "lambert", "reflectance": %g}},
+      "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "wall"}],
+      "lights": [{"type": "point", "position": [0, 0, 0], "spectrum": "D65", "flux": 1000}],
+      "probes": [{"name": "wall", "type": "illuminance", "position": [0, -1, 0], "normal": [0, 1, 0]}]
+    })", rho);
+    const double exact = 1000.0 / (4 * kPi * (1 - rho));
+    check(measure(json, rho > 0.6 ? 65536 : 16384), 0, exact, 0.0, 1e-2, rho > 0.6 ? "sphere rho 0.9" : "sphere rho 0.5");
+  }
+}
+
+// 5. Sun: a directional light of illuminance E_perp on a plane tilted by alpha gives E_perp cos(alpha).
+TEST(ProbeAnalytic, SunOnATiltedPlane) {
+  const auto run = measure(R"({
+    "lights": [{"type": "directional", "direction": [0, -1, 0], "spectrum": "D65", "illuminance": 100000}],
+    "probes": [{"name": "flat", "type": "illuminance", "position": [0, 0, 0], "normal": [0, 1, 0]},
+               {"name": "tilt30", "type": "illuminance", "position": [0, 0, 0], "normal": [0.5, 0.8660254, 0]},
+               {"name": "tilt60", "type": "illuminance", "position": [0, 0, 0], "normal": [0.8660254, 0.5, 0]}]
+  })", 4096);
+  check(run, 0, 100000.0, 0.0, 5e-3, "sun flat");
+  check(run, 1, 100000.0 * std::cos(kPi / 6), 0.0, 5e-3, "sun tilted 30");
+  check(run, 2, 100000.0 * std::cos(kPi / 3), 0.0, 5e-3, "sun tilted 60");
+}
+
+// 6. Goniometric: an IES table I(gamma) = I0 cos(gamma) on a 1-degree grid (0 beyond 90 degrees) gives
+//    E = I0 cos(gamma) cos(theta) / d^2; bias budget: linear interpolation of cos on a 1-degree grid,
+//    at most I0 (pi/180)^2 / 8 = 3.8e-5 I0 relative. Its luminaire flux is pi I0 (interpolant error h^2/12).
+TEST(ProbeAnalytic, GoniometricCosineLuminaire) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / "candela_cosine_ies";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream f(dir / "cosine.ies");
+    f << "IESNA:LM-63-2002\n[TEST] cosine\nTILT=NONE\n1 -1 1 181 1 1 2 0 0 0\n1 1 10\n";
+    for (int g = 0; g <= 180; ++g) f << g << (g % 10 == 9 ? "\n" : " ");
+    f << "\n0\n";
+    for (int g = 0; g <= 180; ++g) f << (g <= 90 ? 1000.0 * std::cos(g * kPi / 180.0) : 0.0) << (g % 10 == 9 ? "\n" : " ");
+    f << "\n";
+  }
+  const auto scene_path = (dir / "scene.json").string();
+  const std::string json = R"({
+    "lights": [{"type": "goniometric", "file": "cosine.ies", "position": [0, 3, 0], "spectrum": "A"}],
+    "probes": [{"name": "below", "type": "illuminance", "position": [0, 0, 0], "normal": [0, 1, 0]},
+               {"name": "offset", "type": "illuminance", "position": [2, 0, 1], "normal": [0, 1, 0]}]
+  })";
+  const auto run = measure(json, 4096, scene_path);
+  check(run, 0, 1000.0 / 9.0, 4e-5 * 1000.0 / 9.0, 5e-3, "cosine luminaire below");
+  const double d2 = 9.0 + 4.0 + 1.0, c = 3.0 / std::sqrt(d2);
+  check(run, 1, 1000.0 * c * c / d2, 4e-5 * 1000.0 * c * c / d2, 5e-3, "cosine luminaire offset");
+  const auto scene = Scene::build(parse_scene(json, scene_path));
+  const double flux = scene->lights()[0]->luminous_flux().value;
+  std::printf("%-28s exact %12.6g  reported %12.6g\n", "cosine luminaire lumens", kPi * 1000.0, flux);
+  EXPECT_NEAR(flux / (kPi * 1000.0), 1.0, 1e-4);
+}
+
+// 7. Luminance of a Lambertian plane of reflectance rho under illuminance E: L = rho E / pi.
+TEST(ProbeAnalytic, LuminanceOfALambertianPlane) {
+  const auto run = measure(R"({
+    "materials": {"grey": {"type": "lambert", "reflectance": 0.6}},
+    "shapes": [{"type": "rectangle", "corner": [-50, 0, 50], "edge1": [100, 0, 0], "edge2": [0, 0, -100], "material": "grey"}],
+    "lights": [{"type": "point", "position": [0, 2, 0], "spectrum": "D65", "intensity": 1000}],
+    "probes": [{"name": "look", "type": "luminance", "position": [0, 1, 1], "direction": [0, -0.70710678, -0.70710678],
+                "aperture": 0.2}]
+  })", 16384);
+  // E = I / h^2 at the foot; over the 0.2-degree cone (5 mm on the plane) it varies by < 1e-5.
+  check(run, 0, 0.6 * (1000.0 / 4.0) / kPi, 1e-5 * 0.6 * 250.0 / kPi, 1e-2, "lambertian plane luminance");
+}
+
+// 8. Spectral: point sources of the same luminous intensity with D65, A and a 555 nm line (FWHM 1 nm)
+//    give the same lux (the line needs more samples: few wavelength samples fall in it).
+TEST(ProbeAnalytic, SameLuxWhateverTheSpectrum) {
+  const char* spectra[] = {R"("D65")", R"("A")", R"({"line": 555, "fwhm": 1})"};
+  const char* names[] = {"spectrum D65", "spectrum A", "spectrum 555 nm line"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string json = std::string(R"({"lights": [{"type": "point", "position": [0, 2, 0], "spectrum": )") +
+                             spectra[i] +
+                             R"(, "intensity": 1000}], "probes": [{"name": "p", "type": "illuminance", "position": [0, 0, 0], "normal": [0, 1, 0]}]})";
+    // Bound on the standard error: 1 %, and 2 % for the line, which few wavelength samples fall in.
+    check(measure(json, i == 2 ? 262144 : 4096), 0, 250.0, 0.0, i == 2 ? 2e-2 : 1e-2, names[i]);
+  }
+}
+
+}  // namespace
+}  // namespace candela
