@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "scenes/scene_loader.h"
@@ -30,6 +31,8 @@ Measured measure(const std::string& json, std::uint64_t samples) {
 }
 
 void expect_within_4_sigma(const RunningStatistics& st, double exact, double max_relative_sigma, const std::string& what) {
+  std::printf("%-28s exact %12.6g  estimate %12.6g  std_error %10.3g  samples %8llu\n", what.c_str(), exact, st.mean(),
+              st.standard_error(), static_cast<unsigned long long>(st.count()));
   EXPECT_LT(std::abs(st.mean() - exact), 4.0 * st.standard_error()) << what << ": " << st.mean() << " vs " << exact
                                                                      << " +- " << st.standard_error();
   EXPECT_LT(st.standard_error(), max_relative_sigma * exact) << what;
