@@ -5,6 +5,9 @@
 // roulette from the path throughput after a few bounces, and a maximum number
 // of scattering events (1 = direct lighting only).
 
+#include <cstdint>
+#include <vector>
+
 #include "geometry/ray.h"
 #include "integrators/sample_stream.h"
 #include "scenes/scene.h"
@@ -13,6 +16,29 @@
 
 namespace candela {
 
+// The rays a path casts: the camera ray, one ray per bounce, one shadow ray
+// per next-event estimate that reaches the occlusion test.
+enum class RayKind : std::uint8_t { camera, bounce, shadow };
+
+struct RayCounts {
+  std::uint64_t camera = 0, bounce = 0, shadow = 0;
+  std::uint64_t total() const { return camera + bounce + shadow; }
+  RayCounts& operator+=(const RayCounts& o) {
+    camera += o.camera, bounce += o.bounce, shadow += o.shadow;
+    return *this;
+  }
+};
+
+// Instrumentation (benchmarks): sees every ray the tracer casts, in order.
+// Camera and bounce rays are nearest-hit queries over [tmin, tmax], shadow
+// rays occlusion queries over [tmin, tmax]. Called from the rendering
+// threads: an implementation shared between threads must be thread-safe.
+class RayObserver {
+ public:
+  virtual ~RayObserver() = default;
+  virtual void cast(RayKind kind, const Ray& ray) = 0;
+};
+
 struct PathTracerSettings {
   int max_depth = 16;
   int roulette_depth = 3;  // scattering events before Russian roulette may end a path
@@ -20,14 +46,21 @@ struct PathTracerSettings {
 
 class PathTracer {
  public:
-  PathTracer(const Scene& scene, PathTracerSettings settings) : scene_(scene), settings_(settings) {}
+  PathTracer(const Scene& scene, PathTracerSettings settings);
 
   // Radiance arriving at ray.origin from -ray.direction, W m^-2 sr^-1 nm^-1.
   SampledSpectrum radiance(Ray ray, SampledWavelengths& lambda, SampleStream& stream) const;
+  // The same, adding the rays cast to counts (and showing each to observer when not null).
+  SampledSpectrum radiance(Ray ray, SampledWavelengths& lambda, SampleStream& stream, RayCounts& counts,
+                           RayObserver* observer = nullptr) const;
 
  private:
   const Scene& scene_;
   PathTracerSettings settings_;
+  // For MIS, precomputed: the probability that next-event estimation picks the
+  // emitter of each shape (indexed by shape index), and the environment.
+  std::vector<float> emitter_probability_;
+  float environment_probability_ = 0.0f;
 };
 
 // Power heuristic with exponent 2 (Veach 1997) for two strategies.

@@ -38,8 +38,8 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
         for (int a = 0; a < p.counts[0]; ++a) {
           Point q;
           q.probe = i, q.index = r.points.size();
-          q.position = p.corner + p.edge1 * ((a + 0.5f) / static_cast<float>(p.counts[0])) +
-                       p.edge2 * ((b + 0.5f) / static_cast<float>(p.counts[1]));
+          q.position = p.corner + p.edge1 * ((static_cast<float>(a) + 0.5f) / static_cast<float>(p.counts[0])) +
+                       p.edge2 * ((static_cast<float>(b) + 0.5f) / static_cast<float>(p.counts[1]));
           q.normal = p.normal;
           points.push_back(q);
           r.points.push_back({q.position, {}, {}});

@@ -23,6 +23,7 @@ RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, co
   RenderStats stats;
   stats.spp_requested = settings.spp;
   std::atomic<bool> stop{false};
+  std::atomic<std::uint64_t> camera_rays{0}, bounce_rays{0}, shadow_rays{0};
   const auto should_stop = [&] {
     if (control.cancel && control.cancel->load()) return true;
     if (control.time_limit_s > 0.0 && elapsed() > control.time_limit_s) return true;
@@ -35,6 +36,7 @@ RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, co
     const int last = std::min(settings.spp, first + per_pass);
     tbb::parallel_for(tbb::blocked_range2d<int>(0, h, 16, 0, w, 16), [&](const tbb::blocked_range2d<int>& tile) {
       if (stop.load(std::memory_order_relaxed)) return;
+      RayCounts rays;
       for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
         for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
           const std::uint64_t pixel = static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(w) + static_cast<std::uint64_t>(x);
@@ -46,11 +48,14 @@ RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, co
             Ray ray;
             ray.origin = cr.origin;
             ray.direction = cr.direction;
-            const SampledSpectrum L = tracer.radiance(ray, lambda, stream);
+            const SampledSpectrum L = tracer.radiance(ray, lambda, stream, rays, control.observer);
             film.add_sample(x, y, L, lambda);
           }
         }
       }
+      camera_rays.fetch_add(rays.camera, std::memory_order_relaxed);
+      bounce_rays.fetch_add(rays.bounce, std::memory_order_relaxed);
+      shadow_rays.fetch_add(rays.shadow, std::memory_order_relaxed);
       if (should_stop()) stop = true;
     });
     if (!stop) ++stats.passes_completed;
@@ -58,6 +63,7 @@ RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, co
   }
   stats.stopped_early = stop.load();
   stats.seconds = elapsed();
+  stats.rays = {camera_rays.load(), bounce_rays.load(), shadow_rays.load()};
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) stats.paths += film.samples(x, y);
   return stats;

@@ -20,6 +20,8 @@ struct RenderControl {
   double time_limit_s = 0.0;                  // 0: no limit
   // Called from the calling thread with the fraction done (0..1) and seconds elapsed.
   std::function<void(double, double)> progress;
+  // Instrumentation: shown every ray cast, from the rendering threads (see RayObserver).
+  RayObserver* observer = nullptr;
 };
 
 struct RenderStats {
@@ -28,6 +30,7 @@ struct RenderStats {
   double seconds = 0.0;
   bool stopped_early = false;
   std::uint64_t paths = 0;
+  RayCounts rays;  // cast by the paths of the passes (and tiles) rendered
 };
 
 struct RenderSettingsResolved {

@@ -37,17 +37,29 @@ SampleStream::SampleStream(std::uint64_t seed, std::uint64_t pixel, std::uint64_
     : key_(mix64(mix64(mix64(seed) ^ pixel) ^ sample_index)), pixel_key_(mix64(mix64(seed) ^ pixel)),
       index_(sample_index) {}
 
+namespace {
+
+// The lattices' generators, computed once: 1/phi_2, 1/phi_2^2 (R2) and 1/phi_1 (R1).
+struct Lattices {
+  double g2 = golden(2), g1 = golden(1);
+  double a1 = 1.0 / g2, a2 = 1.0 / (g2 * g2), a_lambda = 1.0 / g1;
+};
+const Lattices& lattices() {
+  static const Lattices l;
+  return l;
+}
+
+}  // namespace
+
 glm::vec2 SampleStream::pixel_offset() const {
-  static const double g = golden(2);
-  const double a1 = 1.0 / g, a2 = 1.0 / (g * g);
+  const Lattices& l = lattices();
   const double i = static_cast<double>(index_);
-  return {static_cast<float>(frac(to_unit(mix64(pixel_key_ + 1)) + i * a1)) * 0.99999994f,
-          static_cast<float>(frac(to_unit(mix64(pixel_key_ + 2)) + i * a2)) * 0.99999994f};
+  return {static_cast<float>(frac(to_unit(mix64(pixel_key_ + 1)) + i * l.a1)) * 0.99999994f,
+          static_cast<float>(frac(to_unit(mix64(pixel_key_ + 2)) + i * l.a2)) * 0.99999994f};
 }
 
 double SampleStream::wavelength_u() const {
-  static const double a = 1.0 / golden(1);
-  return frac(to_unit(mix64(pixel_key_ + 3)) + static_cast<double>(index_) * a);
+  return frac(to_unit(mix64(pixel_key_ + 3)) + static_cast<double>(index_) * lattices().a_lambda);
 }
 
 float SampleStream::next_1d() { return to_unit_float(mix64(key_ ^ (0x632be59bd9b4e019ULL * ++dimension_))); }

@@ -70,17 +70,18 @@ std::optional<LightLeSample> AreaLight::sample_le(const glm::vec2& u_position, c
 
 double AreaLight::radiant_power() const {
   const double sides = two_sided_ ? 2.0 : 1.0;
-  return std::numbers::pi * sides * geometry_->shape_area(shape_index_) * integrate(radiance_, kLambdaMin, kLambdaMax);
+  return std::numbers::pi * sides * geometry_->shape_area(shape_index_) *
+         integrate(radiance_.spectrum(), kLambdaMin, kLambdaMax);
 }
 
 LuminousFlux AreaLight::luminous_flux() const {
   const double sides = two_sided_ ? 2.0 : 1.0;
-  return {std::numbers::pi * sides * geometry_->shape_area(shape_index_) * luminance(radiance_).value};
+  return {std::numbers::pi * sides * geometry_->shape_area(shape_index_) * luminance(radiance_.spectrum()).value};
 }
 
 std::string AreaLight::describe() const {
   std::ostringstream s;
-  s << "emitting shape #" << shape_index_ << ", " << luminance(radiance_).value << " cd/m2"
+  s << "emitting shape #" << shape_index_ << ", " << luminance(radiance_.spectrum()).value << " cd/m2"
     << (two_sided_ ? " (two-sided)" : "");
   return s.str();
 }

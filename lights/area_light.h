@@ -6,6 +6,7 @@
 
 #include "geometry/geometry_scene.h"
 #include "lights/light.h"
+#include "spectral/dense_spectrum.h"
 #include "spectral/spectrum.h"
 
 namespace candela {
@@ -33,7 +34,7 @@ class AreaLight final : public Light {
  private:
   const GeometryScene* geometry_;
   std::uint32_t shape_index_;
-  Spectrum radiance_;
+  DenseSpectrum radiance_;  // baked for sampling; radiance_.spectrum() is the exact one
   bool two_sided_;
 };
 

@@ -41,17 +41,17 @@ std::optional<LightLeSample> PointLight::sample_le(const glm::vec2&, const glm::
 }
 
 double PointLight::radiant_power() const {
-  return 4.0 * std::numbers::pi * integrate(intensity_, kLambdaMin, kLambdaMax);
+  return 4.0 * std::numbers::pi * integrate(intensity_.spectrum(), kLambdaMin, kLambdaMax);
 }
 
 LuminousFlux PointLight::luminous_flux() const {
-  return {4.0 * std::numbers::pi * luminous_intensity(intensity_).value};
+  return {4.0 * std::numbers::pi * luminous_intensity(intensity_.spectrum()).value};
 }
 
 std::string PointLight::describe() const {
   std::ostringstream s;
   s << "point light at (" << position_.x << ", " << position_.y << ", " << position_.z << "), "
-    << luminous_intensity(intensity_).value << " cd";
+    << luminous_intensity(intensity_.spectrum()).value << " cd";
   return s.str();
 }
 

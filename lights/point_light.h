@@ -4,6 +4,7 @@
 // times that (lm).
 
 #include "lights/light.h"
+#include "spectral/dense_spectrum.h"
 #include "spectral/spectrum.h"
 
 namespace candela {
@@ -25,7 +26,7 @@ class PointLight final : public Light {
 
  private:
   glm::vec3 position_;
-  Spectrum intensity_;
+  DenseSpectrum intensity_;  // baked for sampling; intensity_.spectrum() is the exact one
 };
 
 }  // namespace candela

@@ -67,17 +67,17 @@ std::optional<LightLeSample> UniformEnvironment::sample_le(const glm::vec2& u_po
 double UniformEnvironment::radiant_power() const {
   // Power entering the bounding sphere: pi L (per unit area) times its cross-section, over all directions.
   const double r = radius_;
-  return std::numbers::pi * std::numbers::pi * r * r * integrate(radiance_, kLambdaMin, kLambdaMax);
+  return std::numbers::pi * std::numbers::pi * r * r * integrate(radiance_.spectrum(), kLambdaMin, kLambdaMax);
 }
 
 LuminousFlux UniformEnvironment::luminous_flux() const {
   const double r = radius_;
-  return {std::numbers::pi * std::numbers::pi * r * r * luminance(radiance_).value};
+  return {std::numbers::pi * std::numbers::pi * r * r * luminance(radiance_.spectrum()).value};
 }
 
 std::string UniformEnvironment::describe() const {
   std::ostringstream s;
-  s << "uniform environment, " << luminance(radiance_).value << " cd/m2";
+  s << "uniform environment, " << luminance(radiance_.spectrum()).value << " cd/m2";
   return s.str();
 }
 

@@ -3,6 +3,7 @@
 // infinity. A horizontal unoccluded plane under it receives E = pi L.
 
 #include "lights/light.h"
+#include "spectral/dense_spectrum.h"
 #include "spectral/spectrum.h"
 
 namespace candela {
@@ -29,7 +30,7 @@ class UniformEnvironment final : public Light {
   std::string describe() const override;
 
  private:
-  Spectrum radiance_;
+  DenseSpectrum radiance_;  // baked for sampling; radiance_.spectrum() is the exact one
   glm::vec3 centre_;
   float radius_;
 };

@@ -8,9 +8,14 @@
 
 namespace candela {
 
-Lambert::Lambert(Spectrum reflectance) : reflectance_(std::move(reflectance)) {
-  check_reflectance(reflectance_, "lambert reflectance");
+namespace {
+Spectrum checked(Spectrum reflectance) {
+  check_reflectance(reflectance, "lambert reflectance");
+  return reflectance;
 }
+}  // namespace
+
+Lambert::Lambert(Spectrum reflectance) : reflectance_(checked(std::move(reflectance))) {}
 
 SampledSpectrum Lambert::eval(const glm::vec3& wo, const glm::vec3& wi, const SampledWavelengths& lambda) const {
   if (!same_hemisphere(wo, wi)) return SampledSpectrum(0.0f);
@@ -34,6 +39,6 @@ std::optional<BsdfSample> Lambert::sample(const glm::vec3& wo, float, const glm:
   return s;
 }
 
-std::string Lambert::describe() const { return "lambert (" + reflectance_.describe() + ")"; }
+std::string Lambert::describe() const { return "lambert (" + reflectance_.spectrum().describe() + ")"; }
 
 }  // namespace candela

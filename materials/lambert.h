@@ -4,6 +4,7 @@
 // Cosine-weighted sampling, so the sample weight is exactly rho.
 
 #include "materials/bsdf.h"
+#include "spectral/dense_spectrum.h"
 #include "spectral/spectrum.h"
 
 namespace candela {
@@ -19,7 +20,7 @@ class Lambert final : public Bsdf {
   std::string describe() const override;
 
  private:
-  Spectrum reflectance_;
+  DenseSpectrum reflectance_;  // baked for sampling; reflectance_.spectrum() is the exact one
 };
 
 }  // namespace candela

@@ -4,9 +4,14 @@
 
 namespace candela {
 
-Mirror::Mirror(Spectrum reflectance) : reflectance_(std::move(reflectance)) {
-  check_reflectance(reflectance_, "mirror reflectance");
+namespace {
+Spectrum checked(Spectrum reflectance) {
+  check_reflectance(reflectance, "mirror reflectance");
+  return reflectance;
 }
+}  // namespace
+
+Mirror::Mirror(Spectrum reflectance) : reflectance_(checked(std::move(reflectance))) {}
 
 std::optional<BsdfSample> Mirror::sample(const glm::vec3& wo, float, const glm::vec2&,
                                          SampledWavelengths& lambda) const {
@@ -20,6 +25,6 @@ std::optional<BsdfSample> Mirror::sample(const glm::vec3& wo, float, const glm::
   return s;
 }
 
-std::string Mirror::describe() const { return "mirror (" + reflectance_.describe() + ")"; }
+std::string Mirror::describe() const { return "mirror (" + reflectance_.spectrum().describe() + ")"; }
 
 }  // namespace candela

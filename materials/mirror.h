@@ -3,6 +3,7 @@
 // about the normal, and the path throughput is multiplied by the reflectance.
 
 #include "materials/bsdf.h"
+#include "spectral/dense_spectrum.h"
 #include "spectral/spectrum.h"
 
 namespace candela {
@@ -20,7 +21,7 @@ class Mirror final : public Bsdf {
   std::string describe() const override;
 
  private:
-  Spectrum reflectance_;
+  DenseSpectrum reflectance_;  // baked for sampling; reflectance_.spectrum() is the exact one
 };
 
 }  // namespace candela

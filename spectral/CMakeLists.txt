@@ -6,6 +6,7 @@ candela_library(spectral
     cie_illuminants.cpp
     cie_observer.cpp
     colorimetry.cpp
+    dense_spectrum.cpp
     line_spectrum.cpp
     rgb_color_space.cpp
     sampled_wavelengths.cpp

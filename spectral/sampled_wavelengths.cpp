@@ -23,10 +23,33 @@ double visible_wavelength_pdf(double lambda_nm) {
   return norm / (c * c);
 }
 
+namespace {
+
+// The constants of the sech^2 lobe over [kLambdaMin, kLambdaMax], computed once.
+struct VisibleLobe {
+  double t0 = tanh_at(kLambdaMin), t1 = tanh_at(kLambdaMax);
+  double norm = kA / (t1 - t0);
+};
+const VisibleLobe& visible_lobe() {
+  static const VisibleLobe lobe;
+  return lobe;
+}
+
+// The inverse cdf at u, with s = tanh(kA (nm - kMu)) as a by-product.
+double sample_visible_wavelength(double u, const VisibleLobe& lobe, double& s) {
+  s = lobe.t0 + u * (lobe.t1 - lobe.t0);
+  // atanh(s) = log((1 + s) / (1 - s)) / 2: |s| <= tanh(kA (kLambdaMax - kMu)) < 0.98, so the
+  // quotient is well conditioned and the absolute error stays ~1e-16 (~1e-14 nm).
+  const double nm = kMu + std::log((1.0 + s) / (1.0 - s)) * (0.5 / kA);
+  // As fmin(fmax(nm, min), max), NaN included, without the library calls.
+  return !(nm >= kLambdaMin) ? kLambdaMin : (nm > kLambdaMax ? kLambdaMax : nm);
+}
+
+}  // namespace
+
 double sample_visible_wavelength(double u) {
-  const double t0 = tanh_at(kLambdaMin), t1 = tanh_at(kLambdaMax);
-  const double nm = kMu + std::atanh(t0 + u * (t1 - t0)) / kA;
-  return std::fmin(std::fmax(nm, kLambdaMin), kLambdaMax);
+  double s;
+  return sample_visible_wavelength(u, visible_lobe(), s);
 }
 
 namespace {
@@ -48,11 +71,16 @@ SampledWavelengths SampledWavelengths::sample_uniform(double u, double lo, doubl
 }
 
 SampledWavelengths SampledWavelengths::sample_visible(double u) {
+  const VisibleLobe& lobe = visible_lobe();
   SampledWavelengths w;
   for (int i = 0; i < kSize; ++i) {
-    const double nm = sample_visible_wavelength(stratum(u, i));
+    double s;
+    const double nm = sample_visible_wavelength(stratum(u, i), lobe, s);
     w.lambda_[i] = static_cast<float>(nm);
-    w.pdf_[i] = static_cast<float>(visible_wavelength_pdf(nm));
+    // visible_wavelength_pdf(nm) = norm / cosh^2(kA (nm - kMu)) = norm (1 - s^2), without the
+    // hyperbolic functions (to rounding); at a clamped end, from the definition.
+    w.pdf_[i] = static_cast<float>(nm > kLambdaMin && nm < kLambdaMax ? lobe.norm * ((1.0 - s) * (1.0 + s))
+                                                                       : visible_wavelength_pdf(nm));
   }
   return w;
 }

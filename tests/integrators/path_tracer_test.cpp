@@ -58,7 +58,9 @@ TEST(PathTracer, PointLightOverLambertianPlane) {
     const int q = 32;
     for (int j = 0; j < q; ++j)
       for (int i = 0; i < q; ++i) {
-        const CameraRay ray = camera.generate_ray({px + (i + 0.5f) / q, py + (j + 0.5f) / q});
+        const float fq = static_cast<float>(q);
+        const CameraRay ray = camera.generate_ray({static_cast<float>(px) + (static_cast<float>(i) + 0.5f) / fq,
+                                                   static_cast<float>(py) + (static_cast<float>(j) + 0.5f) / fq});
         const double t = -ray.origin.y / ray.direction.y;  // the plane y = 0
         const double x = ray.origin.x + t * ray.direction.x, z = ray.origin.z + t * ray.direction.z;
         const double cos_theta = h / std::sqrt(x * x + z * z + h * h);
