@@ -432,13 +432,13 @@ class Importer {
           name != kDispersionExtension)
         warn(where, "the extension " + name + " is ignored");
     // KHR_materials_ior (default 1.5), KHR_materials_transmission, KHR_materials_dispersion.
-    const auto extension_number = [&](const char* ext, const char* key, double fallback, double lo, double hi) {
+    const auto extension_number = [&](const char* ext, const char* key, double default_value, double lo, double hi) {
       const auto e = m.extensions.find(ext);
-      if (e == m.extensions.end()) return fallback;
+      if (e == m.extensions.end()) return default_value;
       const std::string ew = where + ".extensions." + ext + "." + key;
       if (!e->second.IsObject()) fail(where + ".extensions." + ext, "expected an object");
       const tinygltf::Value& v = e->second.Get(key);
-      if (v.Type() == tinygltf::NULL_TYPE) return fallback;
+      if (v.Type() == tinygltf::NULL_TYPE) return default_value;
       if (!v.IsNumber()) fail(ew, "expected a number");
       const double x = v.GetNumberAsDouble();
       if (!(x >= lo && x <= hi)) fail(ew, "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
