@@ -55,7 +55,7 @@ void BM_PointSourceEvaluation(benchmark::State& state) {
 void time_to_error(benchmark::State& state, const char* json, double rel_error, int threads) {
   const Loaded l = load(json);
   ProbeRunSettings s;
-  s.samples = 256;
+  s.samples = 64;
   s.rel_error = rel_error;
   s.threads = threads;
   s.tracer.max_depth = l.d.render.max_depth;

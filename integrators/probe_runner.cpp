@@ -62,7 +62,7 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
   };
   // Rounds of a batch of samples for every point not yet done.
   std::uint64_t done = 0;
-  std::uint64_t batch = 1024;
+  std::uint64_t batch = std::clamp<std::uint64_t>(settings.samples, 64, 1024);
   std::vector<bool> active(points.size(), true);
   while (true) {
     // Without a relative-error target, stop exactly at the requested count.
@@ -72,21 +72,41 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
     for (std::size_t k = 0; k < points.size(); ++k)
       if (active[k]) work.push_back(k);
     if (work.empty()) break;
-    std::vector<double> point_time(points.size(), 0.0);
-    tbb::parallel_for(std::size_t{0}, work.size(), [&](std::size_t w) {
-      const Point& q = points[work[w]];
+    // Work items of at most kChunk samples, so that even one probe point keeps
+    // every thread busy; each chunk has its own statistics, merged in order
+    // afterwards, so the result does not depend on the thread count.
+    constexpr std::uint64_t kChunk = 256;
+    struct Chunk {
+      std::size_t point;
+      std::uint64_t first, last;
+      RunningStatistics photopic, scotopic;
+      double seconds = 0.0;
+    };
+    std::vector<Chunk> chunks;
+    for (std::size_t k : work)
+      for (std::uint64_t f = done; f < target; f += kChunk) chunks.push_back({k, f, std::min(target, f + kChunk), {}, {}, 0.0});
+    tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t c) {
+      Chunk& ch = chunks[c];
+      const Point& q = points[ch.point];
       const auto t0 = clock::now();
-      ProbePointResult& out = run.probes[q.probe].points[q.index];
       const std::uint64_t key = (static_cast<std::uint64_t>(q.probe) << 32) | q.index;
-      for (std::uint64_t s = done; s < target; ++s) {
+      for (std::uint64_t s = ch.first; s < ch.last; ++s) {
         SampleStream stream(settings.seed, key, s);
         const ProbeValue v = q.luminance ? estimator.luminance(q.position, q.direction, q.aperture, stream)
                                          : estimator.illuminance(q.position, q.normal, stream);
-        out.photopic.add(std::isfinite(v.photopic) ? v.photopic : 0.0);
-        out.scotopic.add(std::isfinite(v.scotopic) ? v.scotopic : 0.0);
+        ch.photopic.add(std::isfinite(v.photopic) ? v.photopic : 0.0);
+        ch.scotopic.add(std::isfinite(v.scotopic) ? v.scotopic : 0.0);
       }
-      point_time[work[w]] = std::chrono::duration<double>(clock::now() - t0).count();
+      ch.seconds = std::chrono::duration<double>(clock::now() - t0).count();
     });
+    std::vector<double> point_time(points.size(), 0.0);
+    for (const Chunk& ch : chunks) {
+      const Point& q = points[ch.point];
+      ProbePointResult& out = run.probes[q.probe].points[q.index];
+      out.photopic.merge(ch.photopic);
+      out.scotopic.merge(ch.scotopic);
+      point_time[ch.point] += ch.seconds;
+    }
     for (std::size_t k = 0; k < points.size(); ++k) probe_time[points[k].probe] += point_time[k];
     done = target;
     if (stop_now()) {
