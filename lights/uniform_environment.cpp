@@ -65,14 +65,15 @@ std::optional<LightLeSample> UniformEnvironment::sample_le(const glm::vec2& u_po
 }
 
 double UniformEnvironment::radiant_power() const {
-  // Power entering the bounding sphere: pi L (per unit area) times its cross-section, over all directions.
+  // Power entering the bounding sphere: from each direction (4 pi sr) radiance L crosses the sphere's
+  // cross-section pi r^2, so 4 pi^2 r^2 L: the expectation of sample_le's weights L / (pdf_pos pdf_dir).
   const double r = radius_;
-  return std::numbers::pi * std::numbers::pi * r * r * integrate(radiance_.spectrum(), kLambdaMin, kLambdaMax);
+  return 4.0 * std::numbers::pi * std::numbers::pi * r * r * integrate(radiance_.spectrum(), kLambdaMin, kLambdaMax);
 }
 
 LuminousFlux UniformEnvironment::luminous_flux() const {
   const double r = radius_;
-  return {std::numbers::pi * std::numbers::pi * r * r * luminance(radiance_.spectrum()).value};
+  return {4.0 * std::numbers::pi * std::numbers::pi * r * r * luminance(radiance_.spectrum()).value};
 }
 
 std::string UniformEnvironment::describe() const {

@@ -58,3 +58,28 @@ TEST(LightSampler, PowerProportionalSelection) {
 
 }  // namespace
 }  // namespace candela
+
+namespace candela {
+namespace {
+
+// The environment's radiant power is the expectation of its emission samples' weights, 4 pi^2 r^2 L.
+TEST(UniformEnvironment, PowerMatchesEmissionSampling) {
+  const UniformEnvironment env(constant_spectrum(2.0), {0, 0, 0}, 3.0f);
+  test::TestRandom rng(9);
+  test::MeanEstimator w;
+  const auto lambda = SampledWavelengths::sample_uniform(0.5);
+  for (int i = 0; i < 1000; ++i) {
+    const glm::vec2 a(static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform()));
+    const glm::vec2 b(static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform()));
+    const auto s = env.sample_le(a, b, lambda);
+    ASSERT_TRUE(s.has_value());
+    w.add(s->radiance[0] / (s->pdf_position * s->pdf_direction));
+  }
+  // Every weight is the same constant: the estimate is exact up to float rounding.
+  const double per_nm = 4.0 * std::numbers::pi * std::numbers::pi * 9.0 * 2.0;
+  EXPECT_NEAR(w.mean(), per_nm, 1e-4 * per_nm);
+  EXPECT_NEAR(env.radiant_power(), per_nm * (kLambdaMax - kLambdaMin), 1e-6 * per_nm * (kLambdaMax - kLambdaMin));
+}
+
+}  // namespace
+}  // namespace candela
