@@ -35,6 +35,7 @@ PathTracer::PathTracer(const Scene& scene, PathTracerSettings settings) : scene_
     if (const AreaLight* emitter = scene_.binding(i).emitter)
       emitter_probability_[i] = sampler.probability(scene_.light_index(emitter));
   if (const auto* env = scene_.environment()) environment_probability_ = sampler.probability(scene_.light_index(env));
+  if (const auto* sky = scene_.sky()) environment_probability_ = sampler.probability(scene_.light_index(sky));
 }
 
 SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, SampleStream& stream) const {
@@ -61,6 +62,14 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
           L += beta * le;
         } else {
           const float light_pdf = environment_probability_ * env->pdf_li(prev_ctx, ray.direction);
+          L += beta * le * power_heuristic(prev_bsdf_pdf, light_pdf);
+        }
+      } else if (const auto* sky = scene_.sky()) {
+        const SampledSpectrum le = sky->radiance(ray.direction, lambda);
+        if (depth == 0 || specular_bounce) {
+          L += beta * le;
+        } else {
+          const float light_pdf = environment_probability_ * sky->pdf_li(prev_ctx, ray.direction);
           L += beta * le * power_heuristic(prev_bsdf_pdf, light_pdf);
         }
       }

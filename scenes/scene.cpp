@@ -80,11 +80,21 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection se
         throw SceneError(d.file + ": " + l.key_path + ": " + e.what());
       }
       s->lights_.push_back(s->other_lights_.back().get());
+    } else if (l.kind == LightDescription::Kind::overcast_sky) {
+      if (s->environment_ || s->sky_)
+        throw SceneError(d.file + ": " + l.key_path + ": expected at most one environment or sky");
+      try {
+        s->sky_ = std::make_unique<CieOvercastSky>(Luminance{l.zenith_luminance}, l.spectrum, centre, radius, l.up);
+      } catch (const std::invalid_argument& e) {
+        throw SceneError(d.file + ": " + l.key_path + ": " + e.what());
+      }
+      s->lights_.push_back(s->sky_.get());
     } else if (l.kind == LightDescription::Kind::goniometric) {
       s->shared_lights_.push_back(l.prebuilt);
       s->lights_.push_back(l.prebuilt.get());
     } else {
-      if (s->environment_) throw SceneError(d.file + ": " + l.key_path + ": expected at most one environment light");
+      if (s->environment_ || s->sky_)
+        throw SceneError(d.file + ": " + l.key_path + ": expected at most one environment or sky");
       s->environment_ = std::make_unique<UniformEnvironment>(l.spectrum, centre, radius);
       s->lights_.push_back(s->environment_.get());
     }

@@ -11,6 +11,7 @@
 #include "lights/area_light.h"
 #include "lights/light_sampler.h"
 #include "lights/point_light.h"
+#include "lights/cie_overcast_sky.h"
 #include "lights/uniform_environment.h"
 #include "scenes/scene_description.h"
 
@@ -32,6 +33,8 @@ class Scene {
   const std::vector<const Light*>& lights() const { return lights_; }
   // The environment, if any (hit by rays that escape).
   const UniformEnvironment* environment() const { return environment_.get(); }
+  // The CIE overcast sky, if any (also at infinity; at most one of the two).
+  const CieOvercastSky* sky() const { return sky_.get(); }
   bool has_specular() const { return has_specular_; }
   bool has_dispersion() const { return has_dispersion_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -48,6 +51,7 @@ class Scene {
   std::vector<std::unique_ptr<const Light>> other_lights_;  // spot, directional
   std::vector<std::shared_ptr<const Light>> shared_lights_;  // built at load time (goniometric)
   std::unique_ptr<UniformEnvironment> environment_;
+  std::unique_ptr<CieOvercastSky> sky_;
   std::vector<const Light*> lights_;
   LightSampler sampler_;
   bool has_specular_ = false;

@@ -46,7 +46,7 @@ struct ShapeDescription {
 };
 
 struct LightDescription {
-  enum class Kind { point, environment, spot, directional, goniometric } kind = Kind::point;
+  enum class Kind { point, environment, spot, directional, goniometric, overcast_sky } kind = Kind::point;
   glm::vec3 position{0.0f};                  // point, spot
   glm::vec3 direction{0.0f, -1.0f, 0.0f};    // spot: its axis; directional: the direction light travels
   float cone_angle_deg = 45.0f;              // spot: half angle of the beam
@@ -55,6 +55,8 @@ struct LightDescription {
   // Absolute: W sr^-1 nm^-1 (point; spot on its axis), W m^-2 nm^-1 on a
   // perpendicular plane (directional) or W m^-2 sr^-1 nm^-1 (environment).
   Spectrum spectrum;
+  double zenith_luminance = 0.0;     // overcast_sky, cd/m^2 (spectrum is then the relative shape)
+  glm::vec3 up{0.0f, 1.0f, 0.0f};    // overcast_sky: the zenith
   // goniometric: built at load time from its IES or EULUMDAT file (immutable, shared).
   std::shared_ptr<const Light> prebuilt;
   std::string key_path;

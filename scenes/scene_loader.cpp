@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "lights/cie_overcast_sky.h"
 #include "lights/eulumdat_file.h"
 #include "lights/goniometric_light.h"
 #include "lights/ies_file.h"
@@ -203,11 +204,21 @@ LightDescription parse_light(JsonObject o) {
     if (diameter >= 180.0) o.fail("angular_diameter", "an angle in [0, 180) degrees");
     l.angular_diameter_deg = static_cast<float>(diameter);
     l.spectrum = absolute_spectrum(o, shape, {{"illuminance", 1.0}, {"irradiance", 1.0}});
+  } else if (type == "overcast_sky") {
+    // CIE standard overcast sky: L(theta) = L_z (1 + 2 sin(elevation)) / 3, given by its zenith
+    // luminance or by the unobstructed horizontal illuminance E_h = 7 pi L_z / 9.
+    l.kind = LightDescription::Kind::overcast_sky;
+    l.spectrum = shape;
+    const std::string key = o.one_of({"zenith_luminance", "horizontal_illuminance"}, true);
+    const double v = o.number(key, NumberRange::positive());
+    l.zenith_luminance = key == "zenith_luminance" ? v : CieOvercastSky::zenith_luminance(Illuminance{v}).value;
+    if (o.has("up")) l.up = glm::normalize(nonzero(o, "up"));
+    else o.optional_raw("up");
   } else if (type == "goniometric") {
     l.kind = LightDescription::Kind::goniometric;
     l.prebuilt = parse_goniometric(o, spectrum_json ? shape : *cie_illuminant("A"));
   } else {
-    o.fail("type", "a light type (point, spot, directional, environment, goniometric)");
+    o.fail("type", "a light type (point, spot, directional, environment, overcast_sky, goniometric)");
   }
   o.finish();
   return l;
@@ -285,10 +296,10 @@ SceneDescription parse_scene(const std::string& text, const std::string& file) {
     const auto probes = top.array("probes");
     for (std::size_t i = 0; i < probes.size(); ++i) {
       scene.probes.push_back(parse_probe(JsonObject(probes[i], "probes[" + std::to_string(i) + "]", file)));
-      for (std::size_t j = 0; j < i; ++j)
-        if (scene.probes[j].name == scene.probes[i].name)
+      for (std::size_t k = 0; k < i; ++k)
+        if (scene.probes[k].name == scene.probes[i].name)
           throw SceneError(file + ": probes[" + std::to_string(i) + "].name: expected a unique name, \"" +
-                           scene.probes[i].name + "\" is also probes[" + std::to_string(j) + "]");
+                           scene.probes[i].name + "\" is also probes[" + std::to_string(k) + "]");
     }
   } else {
     top.optional_raw("probes");

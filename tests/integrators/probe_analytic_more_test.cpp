@@ -125,3 +125,34 @@ TEST(ProbeAnalytic, SameLuxWhateverTheSpectrum) {
 
 }  // namespace
 }  // namespace candela
+
+namespace candela {
+namespace {
+
+// 5b. Under the CIE overcast sky, the unobstructed horizontal illuminance equals the value the sky is
+//     specified with (E_h = 7 pi L_z / 9 when given by its zenith luminance).
+TEST(ProbeAnalytic, OvercastSkyHorizontalIlluminance) {
+  const auto by_illuminance = measure(R"({
+    "lights": [{"type": "overcast_sky", "horizontal_illuminance": 10000}],
+    "probes": [{"name": "roof", "type": "illuminance", "position": [0, 0, 0], "normal": [0, 1, 0]}]
+  })", 16384);
+  check(by_illuminance, 0, 10000.0, 0.0, 1e-2, "overcast sky E_h");
+  const auto by_zenith = measure(R"({
+    "lights": [{"type": "overcast_sky", "spectrum": "D65", "zenith_luminance": 1000}],
+    "probes": [{"name": "roof", "type": "illuminance", "position": [0, 0, 0], "normal": [0, 1, 0]}]
+  })", 16384);
+  check(by_zenith, 0, 7.0 * kPi * 1000.0 / 9.0, 0.0, 1e-2, "overcast sky from L_z");
+  // Through the path tracer (sky sampling and BSDF rays escaping to the sky, MIS-weighted): a large
+  // Lambertian plane of reflectance 0.5 under it has luminance 0.5 E_h / pi (each point of the plane
+  // sees the whole sky; the probe 1 m up looks at a 2 cm spot of it).
+  const auto plane = measure(R"({
+    "materials": {"grey": {"type": "lambert", "reflectance": 0.5}},
+    "shapes": [{"type": "rectangle", "corner": [-100, 0, 100], "edge1": [200, 0, 0], "edge2": [0, 0, -200], "material": "grey"}],
+    "lights": [{"type": "overcast_sky", "horizontal_illuminance": 10000}],
+    "probes": [{"name": "ground", "type": "luminance", "position": [0, 1, 0], "direction": [0, -1, 0], "aperture": 1}]
+  })", 16384);
+  check(plane, 0, 0.5 * 10000.0 / kPi, 0.0, 1e-2, "ground under overcast sky");
+}
+
+}  // namespace
+}  // namespace candela
