@@ -22,3 +22,7 @@ foreach(lib geometry imaging materials lights integrators scenes)
     candela_test_suite(${lib} candela::${lib})
   endif()
 endforeach()
+# The prism test edits the shipped scene's JSON before loading it.
+if(TARGET integrators_tests)
+  target_link_libraries(integrators_tests PRIVATE nlohmann_json::nlohmann_json)
+endif()
