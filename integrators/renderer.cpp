@@ -30,12 +30,15 @@ RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, co
     return false;
   };
   const int w = camera.width(), h = camera.height();
-  // Passes of a few samples each: stopping keeps whole passes (and any tiles done of the next).
-  const int per_pass = std::max(1, std::min(settings.spp, 4));
-  for (int first = 0; first < settings.spp && !stop; first += per_pass) {
-    const int last = std::min(settings.spp, first + per_pass);
+  // Passes of a few samples each: stopping keeps whole passes (and any tiles
+  // done of the next). The first pass is one sample per pixel and always runs
+  // to the end, so a stopped render still covers every pixel.
+  const auto pass_end = [&](int first) { return std::min(settings.spp, first == 0 ? 1 : first + 4); };
+  for (int first = 0; first < settings.spp && !stop; first = pass_end(first)) {
+    const int last = pass_end(first);
+    const bool cancellable = first > 0;
     tbb::parallel_for(tbb::blocked_range2d<int>(0, h, 16, 0, w, 16), [&](const tbb::blocked_range2d<int>& tile) {
-      if (stop.load(std::memory_order_relaxed)) return;
+      if (cancellable && stop.load(std::memory_order_relaxed)) return;
       RayCounts rays;
       for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
         for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
@@ -58,7 +61,7 @@ RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, co
       shadow_rays.fetch_add(rays.shadow, std::memory_order_relaxed);
       if (should_stop()) stop = true;
     });
-    if (!stop) ++stats.passes_completed;
+    if (!stop || !cancellable) ++stats.passes_completed;
     if (control.progress) control.progress(static_cast<double>(last) / settings.spp, elapsed());
   }
   stats.stopped_early = stop.load();

@@ -99,6 +99,40 @@ TEST(Renderer, DeterministicWhateverTheThreadCount) {
   EXPECT_TRUE(any_difference_with_other_seed);
 }
 
+// A render stopped at once (Ctrl-C before the first tile) still finishes its
+// first pass: every pixel has exactly one sample, the stop is reported, and
+// the pixels equal those of an uninterrupted 1-spp render.
+TEST(Renderer, StoppedRenderStillCoversEveryPixel) {
+  const std::string scene = R"({
+    "camera": {"position": [0, 1, 3], "look_at": [0, 0.5, 0], "up": [0, 1, 0], "fov": 50},
+    "materials": {"w": {"type": "lambert", "reflectance": 0.6}},
+    "shapes": [{"type": "rectangle", "corner": [-2, 0, 2], "edge1": [4, 0, 0], "edge2": [0, 0, -4], "material": "w"}],
+    "lights": [{"type": "point", "position": [0, 1.5, 0], "intensity": 50}]
+  })";
+  const SceneDescription d = parse_scene(scene, "stop.json");
+  const auto built = Scene::build(d);
+  const PerspectiveCamera camera(d.camera->position, d.camera->look_at, d.camera->up, d.camera->fov_deg, 40, 40);
+  RenderSettingsResolved s;
+  s.spp = 64;
+  s.seed = 3;
+  const std::atomic<bool> cancelled{true};
+  RenderControl control;
+  control.cancel = &cancelled;
+  Film stopped(40, 40);
+  const RenderStats stats = render_image(*built, camera, s, stopped, control);
+  EXPECT_TRUE(stats.stopped_early);
+  EXPECT_EQ(stats.passes_completed, 1);
+  EXPECT_EQ(stats.paths, 40u * 40u);
+  s.spp = 1;
+  Film one(40, 40);
+  render_image(*built, camera, s, one, {});
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 40; ++x) {
+      ASSERT_EQ(stopped.samples(x, y), 1u) << x << "," << y;
+      ASSERT_EQ(y_of(stopped, x, y), y_of(one, x, y)) << x << "," << y;
+    }
+}
+
 // Power-proportional and uniform light selection estimate the same image.
 TEST(Renderer, LightSelectionStrategiesAgree) {
   const std::string scene = R"({
