@@ -60,17 +60,16 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
     return (settings.cancel && settings.cancel->load()) ||
            (settings.time_limit_s > 0.0 && elapsed() > settings.time_limit_s);
   };
-  // Rounds of a batch of samples for every point not yet done.
-  std::uint64_t done = 0;
-  std::uint64_t batch = std::clamp<std::uint64_t>(settings.samples, 64, 1024);
-  std::vector<bool> active(points.size(), true);
+  // Rounds of samples for every point not yet done. Each point has its own
+  // count; with a relative-error target the next round aims at the count the
+  // variance so far predicts, n (se / (rel |mean|))^2, at most doubling it.
+  const std::uint64_t goal = settings.rel_error ? settings.max_samples : std::min(settings.samples, settings.max_samples);
+  std::vector<std::uint64_t> done(points.size(), 0);
+  std::vector<std::uint64_t> target(points.size(), std::min(goal, std::clamp<std::uint64_t>(settings.samples, 64, 1024)));
   while (true) {
-    // Without a relative-error target, stop exactly at the requested count.
-    const std::uint64_t goal = settings.rel_error ? settings.max_samples : std::min(settings.samples, settings.max_samples);
-    const std::uint64_t target = std::min(goal, done + batch);
     std::vector<std::size_t> work;
     for (std::size_t k = 0; k < points.size(); ++k)
-      if (active[k]) work.push_back(k);
+      if (target[k] > done[k]) work.push_back(k);
     if (work.empty()) break;
     // Work items of at most kChunk samples, so that even one probe point keeps
     // every thread busy; each chunk has its own statistics, merged in order
@@ -84,7 +83,8 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
     };
     std::vector<Chunk> chunks;
     for (std::size_t k : work)
-      for (std::uint64_t f = done; f < target; f += kChunk) chunks.push_back({k, f, std::min(target, f + kChunk), {}, {}, 0.0});
+      for (std::uint64_t f = done[k]; f < target[k]; f += kChunk)
+        chunks.push_back({k, f, std::min(target[k], f + kChunk), {}, {}, 0.0});
     tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t c) {
       Chunk& ch = chunks[c];
       const Point& q = points[ch.point];
@@ -108,21 +108,28 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
       point_time[ch.point] += ch.seconds;
     }
     for (std::size_t k = 0; k < points.size(); ++k) probe_time[points[k].probe] += point_time[k];
-    done = target;
+    for (std::size_t k : work) done[k] = target[k];
     if (stop_now()) {
       run.stopped_early = true;
       break;
     }
-    bool all_done = true;
-    for (std::size_t k = 0; k < points.size(); ++k) {
+    for (std::size_t k : work) {
       const auto& st = run.probes[points[k].probe].points[points[k].index].photopic;
-      bool ok = done >= settings.samples;
-      if (settings.rel_error) ok = ok && st.standard_error() <= *settings.rel_error * std::abs(st.mean());
-      active[k] = !ok && done < settings.max_samples;
-      all_done = all_done && !active[k];
+      if (done[k] >= goal) continue;
+      if (!settings.rel_error) {
+        target[k] = std::min(goal, 2 * done[k]);
+        continue;
+      }
+      const double allowed = *settings.rel_error * std::abs(st.mean());
+      const double se = st.standard_error();
+      if (done[k] >= settings.samples && se <= allowed) continue;  // converged
+      // Predicted total, 5 % beyond the estimate so the last round rarely
+      // falls just short; never less than 64 more, never more than double.
+      const double ratio = allowed > 0.0 ? se / allowed : 2.0;
+      const double predicted = 1.05 * static_cast<double>(done[k]) * ratio * ratio;
+      const double capped = std::clamp(predicted, static_cast<double>(done[k] + 64), 2.0 * static_cast<double>(done[k]));
+      target[k] = std::min(goal, std::max(settings.samples, static_cast<std::uint64_t>(capped)));
     }
-    if (all_done) break;
-    batch = std::min<std::uint64_t>(batch * 2, 1 << 20);
   }
   for (std::size_t i = 0; i < probes.size(); ++i) run.probes[i].time_s = probe_time[i];
   if (settings.rel_error) {

@@ -9,8 +9,10 @@ function(candela_test_suite folder)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main candela_warnings)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # Where tests find the shipped scenes and data.
+  target_compile_definitions(${target} PRIVATE CANDELA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${target} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                       PROPERTIES ENVIRONMENT "CANDELA_BINARY=$<TARGET_FILE:candela>;CANDELA_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                       PROPERTIES ENVIRONMENT "CANDELA_BINARY=$<TARGET_FILE:candela>"
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -82,8 +81,7 @@ struct PrismScene {
 };
 
 PrismScene load_prism_scene() {
-  const char* source = std::getenv("CANDELA_SOURCE_DIR");
-  const std::string path = std::string(source ? source : "..") + "/scenes/prism.json";
+  const std::string path = std::string(CANDELA_SOURCE_DIR) + "/scenes/prism.json";
   std::ifstream in(path);
   EXPECT_TRUE(in) << path;
   PrismScene s;

@@ -44,7 +44,9 @@ TEST(MaterialParser, EveryTypeOfTheFormat) {
            R"({"type": "cook_torrance", "roughness": 0.4, "distribution": "beckmann", "metal": "Cu"})"}) {
     std::shared_ptr<const Bsdf> b;
     EXPECT_NO_THROW(b = parse(m)) << m << ": " << error_of(m);
-    if (b) EXPECT_FALSE(b->describe().empty());
+    if (b) {
+      EXPECT_FALSE(b->describe().empty());
+    }
   }
   EXPECT_NE(parse(R"({"type": "phong", "kd": 0.2, "ks": 0.3, "exponent": 10})")->describe().find("not reciprocal"),
             std::string::npos);
