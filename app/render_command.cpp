@@ -2,12 +2,17 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include "candela/default_scene.h"
 #include "imaging/display_pipeline.h"
@@ -31,7 +36,19 @@ struct RenderOptions {
   std::string preview, display = "sRGB", view = "Standard", ocio_config;
   std::optional<double> exposure_ev;
   std::string light_selection = "power";
+  std::string resolution;  // "WxH", overriding the camera's
 };
+
+// "640x360" -> {640, 360}; throws std::invalid_argument naming the option.
+std::pair<int, int> parse_resolution(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w <= 0 || h <= 0 ||
+      w > 65536 || h > 65536)
+    throw std::invalid_argument("--resolution: expected WIDTHxHEIGHT with whole numbers in 1..65536, got '" + text +
+                                "'");
+  return {w, h};
+}
 
 // The one piece of process-wide state: the flag a SIGINT sets (a signal
 // handler can reach nothing else).
@@ -41,6 +58,7 @@ extern "C" void on_interrupt(int) { g_interrupted = true; }
 int run(const RenderOptions& opt) {
   SceneDescription d = opt.scene.empty() ? parse_scene(kDefaultSceneJson, kDefaultSceneName) : load_scene_file(opt.scene);
   if (!d.camera) throw SceneError(d.file + ": camera: expected a camera to render an image (the scene has none)");
+  if (!opt.resolution.empty()) std::tie(d.camera->width, d.camera->height) = parse_resolution(opt.resolution);
   std::optional<SpectralBinning> bins;
   if (!opt.spectral.empty()) bins = SpectralBinning::parse(opt.spectral);
   // Resolve the display pipeline before rendering, so that a bad name fails fast.
@@ -81,18 +99,25 @@ int run(const RenderOptions& opt) {
     std::cerr << "candela render: stopped early; writing the " << stats.paths << " paths computed so far\n";
 
   const XyzImage image = film.to_image();
+  // What was traced, not what was asked for: a stopped render has fewer
+  // samples (whole passes, and part of the next).
+  std::uint64_t min_spp = UINT64_MAX;
+  for (int y = 0; y < c.height; ++y)
+    for (int x = 0; x < c.width; ++x) min_spp = std::min(min_spp, film.samples(x, y));
   RenderMetadata meta;
-  meta.samples_per_pixel = settings.spp;
+  meta.samples_per_pixel = static_cast<int>(min_spp);
   meta.integrator = "path";
   meta.render_time_seconds = stats.seconds;
   meta.seed = settings.seed;
   meta.scene_file = d.file;
   meta.extra["candela.pathsTraced"] = std::to_string(stats.paths);
+  meta.extra["candela.samplesRequested"] = std::to_string(settings.spp);
+  meta.extra["candela.stoppedEarly"] = stats.stopped_early ? "true" : "false";
   const auto written = write_exr(opt.output, image, meta);
   if (written.non_finite_values)
     std::cerr << "candela render: warning: " << written.non_finite_values << " non-finite values written as 0\n";
-  std::cerr << "candela render: wrote " << opt.output << " (" << c.width << "x" << c.height << ", " << settings.spp
-            << " spp, " << stats.seconds << " s, " << static_cast<double>(stats.paths) / stats.seconds / 1e6
+  std::cerr << "candela render: wrote " << opt.output << " (" << c.width << "x" << c.height << ", " << min_spp
+            << (stats.stopped_early ? "+" : "") << " spp, " << stats.seconds << " s, " << static_cast<double>(stats.paths) / stats.seconds / 1e6
             << " M paths/s)\n";
   if (display) {
     const DisplayOutput out = display->render(image);
@@ -116,6 +141,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--threads", opt->threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opt->seed, "Random seed (overrides the scene)");
+  cmd->add_option("--resolution", opt->resolution,
+                  "Image size WIDTHxHEIGHT, e.g. 640x360 (overrides the scene; the vertical field of view is kept)");
   cmd->add_option("--spectral", opt->spectral, "Spectral layer binning start:end:step in nm, e.g. 380:780:10");
   cmd->add_option("--preview", opt->preview, "Also write a display-referred PNG through OpenColorIO");
   cmd->add_option("--display", opt->display, "OCIO display for the preview")->capture_default_str();

@@ -64,12 +64,6 @@ TEST(RenderOutput, ExrChannelsAttributesAndSpectralConsistency) {
   }
 }
 
-}  // namespace
-}  // namespace candela
-
-namespace candela {
-namespace {
-
 // A render stopped by --time or by Ctrl-C (SIGINT) still writes a complete
 // image of the samples computed so far.
 TEST(RenderOutput, StoppedRendersKeepWhatWasComputed) {
@@ -95,6 +89,12 @@ TEST(RenderOutput, StoppedRendersKeepWhatWasComputed) {
   };
   const ExrChannels a = read_exr_channels(timed);
   EXPECT_NEAR(top_row_mean(a), 100.0, 3.0);
+  // The file says what was traced: at least the first pass, fewer than asked.
+  EXPECT_EQ(a.attributes.at("candela.stoppedEarly"), "true");
+  EXPECT_EQ(a.attributes.at("candela.samplesRequested"), "10000000");
+  const long spp = std::stol(a.attributes.at("candela.samplesPerPixel"));
+  EXPECT_GE(spp, 1);
+  EXPECT_LT(spp, 10000000);
 
   const fs::path interrupted = dir / "interrupted.exr";
   const std::string cmd = "timeout -s INT 1 " + test::candela_binary() + " render " + scene.string() + " -o " +
@@ -109,6 +109,34 @@ TEST(RenderOutput, StoppedRendersKeepWhatWasComputed) {
   ASSERT_TRUE(fs::exists(interrupted)) << out;
   const ExrChannels b = read_exr_channels(interrupted);
   EXPECT_NEAR(top_row_mean(b), 100.0, 3.0);
+}
+
+// --resolution overrides the scene's image size; a malformed value is an
+// error naming the option, and nothing is written.
+TEST(RenderOutput, ResolutionOverride) {
+  const fs::path dir = fs::path(testing::TempDir()) / "candela_render_resolution";
+  fs::create_directories(dir);
+  const fs::path scene = dir / "scene.json", exr = dir / "out.exr";
+  std::ofstream(scene) << R"({
+    "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40, "resolution": [32, 32]},
+    "render": {"spp": 2},
+    "lights": [{"type": "environment", "spectrum": "D65", "luminance": 100}]
+  })";
+  const auto r = test::run_candela("render " + scene.string() + " -o " + exr.string() + " --resolution 12x5", true);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const ExrChannels e = read_exr_channels(exr);
+  EXPECT_EQ(e.width, 12);
+  EXPECT_EQ(e.height, 5);
+  EXPECT_EQ(e.attributes.at("candela.stoppedEarly"), "false");
+  EXPECT_EQ(e.attributes.at("candela.samplesPerPixel"), "2");
+  for (const char* bad : {"12", "0x5", "12x-5", "12x5x3", "axb", "12 x 5"}) {
+    const fs::path out = dir / "bad.exr";
+    const auto b = test::run_candela("render " + scene.string() + " -o " + out.string() + " --resolution '" + bad + "'",
+                                     true);
+    EXPECT_EQ(b.exit_code, 2) << bad << ": " << b.out;
+    EXPECT_NE(b.out.find("--resolution"), std::string::npos) << b.out;
+    EXPECT_FALSE(fs::exists(out)) << bad;
+  }
 }
 
 }  // namespace
