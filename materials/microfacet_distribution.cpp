@@ -10,6 +10,64 @@
 
 namespace candela {
 
+namespace {
+
+constexpr double kInvSqrtPi = 0.56418958354775628695;  // 1 / sqrt(pi)
+
+// The inverse error function on (-1, 1), to double precision: Winitzki's
+// closed-form approximation (2008, "A handy approximation for the error
+// function and its inverse", a = 0.147, about 2e-3 relative) refined by
+// Newton steps on erf(y) - x (derivative 2 exp(-y^2) / sqrt(pi)); two steps
+// reach about 1e-10, far below float resolution.
+double erf_inverse(double x, int newton_steps = 2) {
+  x = std::clamp(x, -1.0 + 1e-15, 1.0 - 1e-15);
+  constexpr double a = 0.147;
+  const double l = std::log1p(-x * x);  // log(1 - x^2) < 0
+  const double t = 2.0 / (std::numbers::pi * a) + 0.5 * l;
+  double y = std::copysign(std::sqrt(std::sqrt(t * t - l / a) - t), x);
+  for (int i = 0; i < newton_steps; ++i) {
+    const double step = (std::erf(y) - x) / (2.0 * kInvSqrtPi * std::exp(-y * y));
+    if (!std::isfinite(step)) break;
+    y -= step;
+  }
+  return y;
+}
+
+// The x slope of a visible normal of the unit-width Beckmann distribution seen
+// from polar angle theta in the x-z plane. Slopes (x, y) have density
+// exp(-x^2 - y^2) / pi and facet normal (-x, -y, 1) / norm; a facet is seen
+// in proportion to its projected area, cos(theta) - x sin(theta), and only
+// for x < cot(theta). The x marginal has the cumulative distribution
+//   F(x) = [1 + erf(x) + tan(theta) exp(-x^2) / sqrt(pi)] / [the same at x = cot(theta)],
+// which is solved for F(x) = u by Newton's method kept inside a shrinking
+// bracket (Heitz & d'Eon 2014, "Importance Sampling Microfacet-Based BSDFs
+// using the Distribution of Visible Normals", EGSR, section 4, derive this
+// sampler; this is our own derivation of the same marginal).
+double beckmann_visible_slope_x(double cos_theta, double u) {
+  const double sin_theta = std::sqrt(std::max(0.0, 1.0 - cos_theta * cos_theta));
+  if (sin_theta < 1e-7) return erf_inverse(2.0 * u - 1.0);  // seen from the normal: every facet alike
+  const double tan_theta = sin_theta / cos_theta, cot_theta = cos_theta / sin_theta;
+  const auto unnormalised = [&](double x) { return 1.0 + std::erf(x) + tan_theta * kInvSqrtPi * std::exp(-x * x); };
+  const double norm = unnormalised(cot_theta);
+  const double target = u * norm;
+  double lo = -6.0, hi = cot_theta;  // F(-6) < 1e-15
+  // Start from (an approximation of) the normal-incidence inverse, kept in the bracket.
+  double x = std::clamp(erf_inverse(u * (1.0 + std::erf(cot_theta)) - 1.0, 0), lo, hi);
+  for (int i = 0; i < 64; ++i) {
+    const double f = unnormalised(x) - target;
+    if (std::abs(f) <= 1e-12 * norm) break;
+    (f > 0.0 ? hi : lo) = x;
+    const double derivative = 2.0 * kInvSqrtPi * std::exp(-x * x) * (1.0 - x * tan_theta);
+    double next = derivative > 0.0 ? x - f / derivative : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket: bisect
+    if (hi - lo < 1e-14) break;
+    x = next;
+  }
+  return x;
+}
+
+}  // namespace
+
 MicrofacetType microfacet_type_from_name(std::string_view name) {
   if (name == "ggx" || name == "trowbridge-reitz") return MicrofacetType::ggx;
   if (name == "beckmann") return MicrofacetType::beckmann;
@@ -94,19 +152,26 @@ float MicrofacetDistribution::visible_d(const glm::vec3& w, const glm::vec3& wm)
   return static_cast<float>(static_cast<double>(g1(w)) * dot * static_cast<double>(d(wm)) / c);
 }
 
+glm::vec3 MicrofacetDistribution::sample_beckmann_visible(const glm::vec3& w, const glm::vec2& u) const {
+  // Stretch the view so that the distribution has unit width (Heitz & d'Eon
+  // 2014, section 4.1), sample unit-width slopes in the view's azimuthal frame,
+  // rotate them to the view's azimuth, unstretch them.
+  const double a = alpha_;
+  glm::dvec3 ws(a * w.x, a * w.y, static_cast<double>(w.z));
+  ws /= std::sqrt(glm::dot(ws, ws));
+  const double xs = beckmann_visible_slope_x(ws.z, static_cast<double>(u.x));
+  const double ys = erf_inverse(2.0 * static_cast<double>(u.y) - 1.0);
+  const double r = std::hypot(ws.x, ws.y);
+  const double cos_phi = r > 0.0 ? ws.x / r : 1.0, sin_phi = r > 0.0 ? ws.y / r : 0.0;
+  const double sx = a * (cos_phi * xs - sin_phi * ys), sy = a * (sin_phi * xs + cos_phi * ys);
+  const glm::dvec3 m = glm::normalize(glm::dvec3(-sx, -sy, 1.0));
+  return {static_cast<float>(m.x), static_cast<float>(m.y), static_cast<float>(m.z)};
+}
+
 glm::vec3 MicrofacetDistribution::sample_wm(const glm::vec3& w, const glm::vec2& u) const {
   const float a = alpha_;
   const float two_pi = 2.0f * std::numbers::pi_v<float>;
-  if (type_ == MicrofacetType::beckmann) {
-    // tan^2(theta_m) = -alpha^2 log(1 - u1), phi_m = 2 pi u2 (Walter et al. 2007, Beckmann sampling),
-    // distributed with density D(wm) cos(theta_m).
-    const double tan2 = -static_cast<double>(a) * a * std::log1p(-static_cast<double>(u.x));
-    const double cos_t = 1.0 / std::sqrt(1.0 + tan2);
-    const double sin_t = std::sqrt(std::max(0.0, 1.0 - cos_t * cos_t));
-    const double phi = two_pi * static_cast<double>(u.y);
-    return {static_cast<float>(sin_t * std::cos(phi)), static_cast<float>(sin_t * std::sin(phi)),
-            static_cast<float>(cos_t)};
-  }
+  if (type_ == MicrofacetType::beckmann) return sample_beckmann_visible(w, u);
   // Heitz 2018, the sampling routine of its appendix (isotropic alpha_x = alpha_y = alpha).
   // Stretch the view vector so the distribution becomes the hemisphere's.
   const glm::vec3 vh = glm::normalize(glm::vec3(a * w.x, a * w.y, w.z));
@@ -126,10 +191,7 @@ glm::vec3 MicrofacetDistribution::sample_wm(const glm::vec3& w, const glm::vec2&
   return glm::normalize(glm::vec3(a * nh.x, a * nh.y, std::max(1e-7f, nh.z)));
 }
 
-float MicrofacetDistribution::pdf_wm(const glm::vec3& w, const glm::vec3& wm) const {
-  if (type_ == MicrofacetType::beckmann) return wm.z > 0.0f ? d(wm) * wm.z : 0.0f;
-  return visible_d(w, wm);
-}
+float MicrofacetDistribution::pdf_wm(const glm::vec3& w, const glm::vec3& wm) const { return visible_d(w, wm); }
 
 std::string MicrofacetDistribution::describe() const {
   std::ostringstream s;

@@ -6,10 +6,11 @@
 //   ggx      Trowbridge-Reitz / GGX (Walter et al. 2007), sampled by its
 //            distribution of visible normals (Heitz 2018, "Sampling the GGX
 //            Distribution of Visible Normals", JCGT 7(4)).
-//   beckmann Beckmann (Walter et al. 2007), sampled by D(m) cos(theta_m)
-//            (Walter et al. 2007): exact and simple; at grazing views
-//            part of the samples face away from w and are rejected by the
-//            caller (the pdf then integrates to the accepted fraction).
+//   beckmann Beckmann (Walter et al. 2007), sampled by its distribution of
+//            visible normals too, in slope space (Heitz & d'Eon 2014,
+//            "Importance Sampling Microfacet-Based BSDFs using the
+//            Distribution of Visible Normals"), the x slope by a safeguarded
+//            Newton inversion of its marginal.
 //
 // Masking-shadowing is Smith's height-correlated form (Heitz 2014,
 // "Understanding the Masking-Shadowing Function in Microfacet-Based BRDFs",
@@ -59,14 +60,16 @@ class MicrofacetDistribution {
   // Distribution of visible normals D_w(wm) = G1(w) max(0, w.wm) D(wm) / w.z (Heitz 2014; Heitz 2018).
   float visible_d(const glm::vec3& w, const glm::vec3& wm) const;
 
-  // A micro-normal for the view w (w.z > 0), and the solid-angle density of wm
-  // with which it is drawn (D_w(wm) for GGX, D(wm) cos(theta_m) for Beckmann).
+  // A micro-normal for the view w (w.z > 0), drawn from the distribution of
+  // visible normals, and that solid-angle density D_w(wm).
   glm::vec3 sample_wm(const glm::vec3& w, const glm::vec2& u) const;
   float pdf_wm(const glm::vec3& w, const glm::vec3& wm) const;
 
   std::string describe() const;
 
  private:
+  glm::vec3 sample_beckmann_visible(const glm::vec3& w, const glm::vec2& u) const;
+
   MicrofacetType type_;
   float alpha_;
 };
