@@ -131,9 +131,12 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
     ray = spawn_ray(*hit, glm::normalize(frame.to_world(bs->wi)));
 
     if (depth + 1 >= settings_.roulette_depth) {
-      const float q = std::max(0.05f, 1.0f - beta.max_value());
-      if (stream.next_1d() < q) break;
-      beta /= 1.0f - q;
+      const float m = beta.max_value();
+      if (m < settings_.roulette_threshold) {
+        const float survive = m / settings_.roulette_threshold;
+        if (!(stream.next_1d() < survive)) break;
+        beta /= survive;
+      }
     }
   }
   return L;

@@ -42,6 +42,13 @@ class RayObserver {
 struct PathTracerSettings {
   int max_depth = 16;
   int roulette_depth = 3;  // scattering events before Russian roulette may end a path
+  // Russian roulette as a weight window: a path whose throughput (largest
+  // component) m falls below this threshold survives with probability
+  // m / threshold and is reweighted to carry the threshold; at or above it the
+  // path goes on (to max_depth). 1 is pbrt-v4's rule; smaller values trade
+  // longer paths for less roulette noise (lighting tools such as Radiance stop
+  // rays by a minimum weight in the same spirit).
+  float roulette_threshold = 1.0f;
 };
 
 class PathTracer {
