@@ -34,8 +34,8 @@ PathTracer::PathTracer(const Scene& scene, PathTracerSettings settings) : scene_
   for (std::uint32_t i = 0; i < emitter_probability_.size(); ++i)
     if (const AreaLight* emitter = scene_.binding(i).emitter)
       emitter_probability_[i] = sampler.probability(scene_.light_index(emitter));
-  if (const auto* env = scene_.environment()) environment_probability_ = sampler.probability(scene_.light_index(env));
-  if (const auto* sky = scene_.sky()) environment_probability_ = sampler.probability(scene_.light_index(sky));
+  for (const InfiniteLight* light : scene_.infinite_lights())
+    infinite_probability_.push_back(sampler.probability(scene_.light_index(light)));
 }
 
 SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, SampleStream& stream) const {
@@ -56,20 +56,14 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
     ++(depth == 0 ? counts.camera : counts.bounce);
     const auto hit = scene_.geometry().intersect(ray);
     if (!hit) {
-      if (const auto* env = scene_.environment()) {
-        const SampledSpectrum le = env->radiance(lambda);
+      // Every light at infinity, each MIS-weighted against its own next-event estimate.
+      const auto& infinite = scene_.infinite_lights();
+      for (std::size_t i = 0; i < infinite.size(); ++i) {
+        const SampledSpectrum le = infinite[i]->radiance(ray.direction, lambda);
         if (depth == 0 || specular_bounce) {
           L += beta * le;
         } else {
-          const float light_pdf = environment_probability_ * env->pdf_li(prev_ctx, ray.direction);
-          L += beta * le * power_heuristic(prev_bsdf_pdf, light_pdf);
-        }
-      } else if (const auto* sky = scene_.sky()) {
-        const SampledSpectrum le = sky->radiance(ray.direction, lambda);
-        if (depth == 0 || specular_bounce) {
-          L += beta * le;
-        } else {
-          const float light_pdf = environment_probability_ * sky->pdf_li(prev_ctx, ray.direction);
+          const float light_pdf = infinite_probability_[i] * infinite[i]->pdf_li(prev_ctx, ray.direction);
           L += beta * le * power_heuristic(prev_bsdf_pdf, light_pdf);
         }
       }

@@ -58,9 +58,10 @@ class PathTracer {
   const Scene& scene_;
   PathTracerSettings settings_;
   // For MIS, precomputed: the probability that next-event estimation picks the
-  // emitter of each shape (indexed by shape index), and the environment.
+  // emitter of each shape (indexed by shape index), and each light at infinity
+  // (indexed as scene.infinite_lights()).
   std::vector<float> emitter_probability_;
-  float environment_probability_ = 0.0f;
+  std::vector<float> infinite_probability_;
 };
 
 // Power heuristic with exponent 2 (Veach 1997) for two strategies.

@@ -8,8 +8,7 @@
 #include "geometry/frame.h"
 #include "geometry/ray_offset.h"
 #include "lights/area_light.h"
-#include "lights/cie_overcast_sky.h"
-#include "lights/uniform_environment.h"
+#include "lights/infinite_light.h"
 #include "materials/hemisphere_sampling.h"
 #include "photometry/photometry.h"
 
@@ -29,17 +28,6 @@ float position_error(const glm::vec3& p) {
 
 ProbeEstimator::ProbeEstimator(const Scene& scene, PathTracerSettings settings, WavelengthStrategy wavelengths)
     : scene_(scene), tracer_(scene, settings), wavelengths_(wavelengths) {}
-
-float ProbeEstimator::light_pdf(const Light& light, const LightSampleContext& ctx, const glm::vec3& wi,
-                                const SurfaceHit* hit) const {
-  if (light.is_delta()) return 0.0f;
-  if (const auto* area = dynamic_cast<const AreaLight*>(&light))
-    return hit && hit->shape_index == area->shape_index() ? area->pdf_li(ctx, hit->position, hit->geometric_normal) : 0.0f;
-  if (hit) return 0.0f;  // lights at infinity are reached only by escaping rays
-  if (const auto* env = dynamic_cast<const UniformEnvironment*>(&light)) return env->pdf_li(ctx, wi);
-  if (const auto* sky = dynamic_cast<const CieOvercastSky*>(&light)) return sky->pdf_li(ctx, wi);
-  return 0.0f;
-}
 
 ProbeValue ProbeEstimator::illuminance(const glm::vec3& p, const glm::vec3& n, SampleStream& stream) const {
   SampledWavelengths lambda = SampledWavelengths::sample(wavelengths_, stream.wavelength_u());
@@ -71,30 +59,23 @@ ProbeValue ProbeEstimator::illuminance(const glm::vec3& p, const glm::vec3& n, S
     ray.direction = glm::normalize(frame.to_world(local));
     ray.origin = offset_ray_origin(p, n, position_error(p), ray.direction);
     // What the path tracer returns counts the first emitter with weight 1;
-    // replace that by its MIS weight.
+    // replace that by its MIS weight. Each light met along the ray (the
+    // emitter hit, or every light at infinity when the ray escapes) was also
+    // sampled once above, with solid-angle density q for this direction: of
+    // its radiance le the ray keeps the share w = pdf^2 / (pdf^2 + q^2).
     SampledSpectrum l = tracer_.radiance(ray, lambda, stream);
-    const auto hit = scene_.geometry().intersect(ray);
-    SampledSpectrum le(0.0f);
-    float light_pdf_sum_sq = 0.0f;
-    if (hit) {
-      const ShapeBinding& b = scene_.binding(hit->shape_index);
-      if (b.emitter) {
-        le = b.emitter->radiance(hit->geometric_normal, -ray.direction, lambda);
-        const float q = light_pdf(*b.emitter, ctx, ray.direction, &*hit);
-        light_pdf_sum_sq = q * q;
-      }
-    } else {
-      for (const Light* light : scene_.lights()) {
-        if (const auto* env = dynamic_cast<const UniformEnvironment*>(light)) le += env->radiance(lambda);
-        else if (const auto* sky = dynamic_cast<const CieOvercastSky*>(light)) le += sky->radiance(ray.direction, lambda);
-        else continue;
-        const float q = light_pdf(*light, ctx, ray.direction, nullptr);
-        light_pdf_sum_sq += q * q;
-      }
-    }
-    if (!le.is_black()) {
-      const float w = pdf * pdf / (pdf * pdf + light_pdf_sum_sq);
+    const auto keep_mis_share = [&](const SampledSpectrum& le, float q) {
+      if (le.is_black()) return;
+      const float w = pdf * pdf / (pdf * pdf + q * q);
       l -= le * (1.0f - w);
+    };
+    if (const auto hit = scene_.geometry().intersect(ray)) {
+      if (const AreaLight* emitter = scene_.binding(hit->shape_index).emitter)
+        keep_mis_share(emitter->radiance(hit->geometric_normal, -ray.direction, lambda),
+                       emitter->pdf_li(ctx, hit->position, hit->geometric_normal));
+    } else {
+      for (const InfiniteLight* light : scene_.infinite_lights())
+        keep_mis_share(light->radiance(ray.direction, lambda), light->pdf_li(ctx, ray.direction));
     }
     e += l * (local.z / pdf);
   }

@@ -36,11 +36,6 @@ class ProbeEstimator {
   ProbeValue luminance(const glm::vec3& p, const glm::vec3& direction, float aperture_rad, SampleStream& stream) const;
 
  private:
-  // The solid-angle pdf with which light.sample_li(ctx) returns direction wi
-  // (hitting `hit` if not null, or escaping); 0 for delta lights.
-  float light_pdf(const Light& light, const LightSampleContext& ctx, const glm::vec3& wi,
-                  const SurfaceHit* hit) const;
-
   const Scene& scene_;
   PathTracer tracer_;
   WavelengthStrategy wavelengths_;

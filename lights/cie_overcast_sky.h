@@ -26,7 +26,7 @@
 // L / pdf = 4 pi L_z / 3, constant). Samples below the horizon carry no light
 // and are returned as nullopt.
 //
-// Like UniformEnvironment it is at infinity: escaped rays take radiance(d,
+// Like UniformEnvironment it is an InfiniteLight: escaped rays take radiance(d,
 // lambda) for their direction d; sample_le starts photons on the disk of the
 // scene's bounding sphere perpendicular to a sky-distributed direction; and
 // radiant_power / luminous_flux are the power entering the bounding sphere,
@@ -39,13 +39,13 @@
 //    "spectrum": <spectrum>    shape only, default D65,
 //    "up": [0, 1, 0]           optional zenith direction}
 
-#include "lights/light.h"
+#include "lights/infinite_light.h"
 #include "photometry/units.h"
 #include "spectral/spectrum.h"
 
 namespace candela {
 
-class CieOvercastSky final : public Light {
+class CieOvercastSky final : public InfiniteLight {
  public:
   // zenith: L_z >= 0 and finite; shape with luminous content; up non-zero
   // (normalised here). Throws std::invalid_argument otherwise. scene_centre
@@ -62,11 +62,11 @@ class CieOvercastSky final : public Light {
   std::optional<LightLiSample> sample_li(const LightSampleContext& ctx, const glm::vec2& u,
                                          const SampledWavelengths& lambda) const override;
   // The solid-angle pdf sample_li has for direction wi (unit, toward the sky).
-  float pdf_li(const LightSampleContext& ctx, const glm::vec3& wi) const;
+  float pdf_li(const LightSampleContext& ctx, const glm::vec3& wi) const override;
   // Luminance (cd/m^2) of the sky seen along unit direction d (an escaped ray's direction).
   double luminance(const glm::vec3& d) const;
   // Spectral radiance arriving from the sky along unit direction d.
-  SampledSpectrum radiance(const glm::vec3& d, const SampledWavelengths& lambda) const;
+  SampledSpectrum radiance(const glm::vec3& d, const SampledWavelengths& lambda) const override;
 
   std::optional<LightLeSample> sample_le(const glm::vec2& u_position, const glm::vec2& u_direction,
                                          const SampledWavelengths& lambda) const override;

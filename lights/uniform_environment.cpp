@@ -41,6 +41,10 @@ std::optional<LightLiSample> UniformEnvironment::sample_li(const LightSampleCont
   return s;
 }
 
+SampledSpectrum UniformEnvironment::radiance(const glm::vec3&, const SampledWavelengths& lambda) const {
+  return radiance_.sample(lambda);
+}
+
 float UniformEnvironment::pdf_li(const LightSampleContext& ctx, const glm::vec3& wi) const {
   if (has_normal(ctx)) return cosine_hemisphere_pdf(glm::dot(wi, ctx.n));
   return uniform_sphere_pdf();

@@ -2,13 +2,13 @@
 // A uniform environment: radiance L(lambda) arriving from every direction at
 // infinity. A horizontal unoccluded plane under it receives E = pi L.
 
-#include "lights/light.h"
+#include "lights/infinite_light.h"
 #include "spectral/dense_spectrum.h"
 #include "spectral/spectrum.h"
 
 namespace candela {
 
-class UniformEnvironment final : public Light {
+class UniformEnvironment final : public InfiniteLight {
  public:
   // scene_centre and scene_radius bound the scene (for emission sampling and power).
   UniformEnvironment(Spectrum radiance, glm::vec3 scene_centre, float scene_radius);
@@ -18,9 +18,9 @@ class UniformEnvironment final : public Light {
   std::optional<LightLiSample> sample_li(const LightSampleContext& ctx, const glm::vec2& u,
                                          const SampledWavelengths& lambda) const override;
   // The solid-angle pdf sample_li has for direction wi.
-  float pdf_li(const LightSampleContext& ctx, const glm::vec3& wi) const;
-  // Radiance arriving from direction -w (the same for every w).
-  SampledSpectrum radiance(const SampledWavelengths& lambda) const { return radiance_.sample(lambda); }
+  float pdf_li(const LightSampleContext& ctx, const glm::vec3& wi) const override;
+  // The same radiance L(lambda) from every direction wi.
+  SampledSpectrum radiance(const glm::vec3& wi, const SampledWavelengths& lambda) const override;
 
   std::optional<LightLeSample> sample_le(const glm::vec2& u_position, const glm::vec2& u_direction,
                                          const SampledWavelengths& lambda) const override;

@@ -5,8 +5,10 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "lights/cie_overcast_sky.h"
 #include "lights/directional_light.h"
 #include "lights/spot_light.h"
+#include "lights/uniform_environment.h"
 #include "scenes/scene_error.h"
 
 namespace candela {
@@ -80,23 +82,22 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection se
         throw SceneError(d.file + ": " + l.key_path + ": " + e.what());
       }
       s->lights_.push_back(s->other_lights_.back().get());
-    } else if (l.kind == LightDescription::Kind::overcast_sky) {
-      if (s->environment_ || s->sky_)
-        throw SceneError(d.file + ": " + l.key_path + ": expected at most one environment or sky");
-      try {
-        s->sky_ = std::make_unique<CieOvercastSky>(Luminance{l.zenith_luminance}, l.spectrum, centre, radius, l.up);
-      } catch (const std::invalid_argument& e) {
-        throw SceneError(d.file + ": " + l.key_path + ": " + e.what());
-      }
-      s->lights_.push_back(s->sky_.get());
     } else if (l.kind == LightDescription::Kind::goniometric) {
       s->shared_lights_.push_back(l.prebuilt);
       s->lights_.push_back(l.prebuilt.get());
     } else {
-      if (s->environment_ || s->sky_)
-        throw SceneError(d.file + ": " + l.key_path + ": expected at most one environment or sky");
-      s->environment_ = std::make_unique<UniformEnvironment>(l.spectrum, centre, radius);
-      s->lights_.push_back(s->environment_.get());
+      std::unique_ptr<const InfiniteLight> infinite;
+      try {
+        if (l.kind == LightDescription::Kind::overcast_sky)
+          infinite = std::make_unique<CieOvercastSky>(Luminance{l.zenith_luminance}, l.spectrum, centre, radius, l.up);
+        else
+          infinite = std::make_unique<UniformEnvironment>(l.spectrum, centre, radius);
+      } catch (const std::invalid_argument& e) {
+        throw SceneError(d.file + ": " + l.key_path + ": " + e.what());
+      }
+      s->infinite_lights_.push_back(infinite.get());
+      s->lights_.push_back(infinite.get());
+      s->other_lights_.push_back(std::move(infinite));
     }
   }
   s->sampler_ = LightSampler(s->lights_, selection);

@@ -9,10 +9,9 @@
 
 #include "geometry/geometry_scene.h"
 #include "lights/area_light.h"
+#include "lights/infinite_light.h"
 #include "lights/light_sampler.h"
 #include "lights/point_light.h"
-#include "lights/cie_overcast_sky.h"
-#include "lights/uniform_environment.h"
 #include "scenes/scene_description.h"
 
 namespace candela {
@@ -31,10 +30,9 @@ class Scene {
   const ShapeBinding& binding(std::uint32_t shape_index) const { return bindings_[shape_index]; }
   const LightSampler& light_sampler() const { return sampler_; }
   const std::vector<const Light*>& lights() const { return lights_; }
-  // The environment, if any (hit by rays that escape).
-  const UniformEnvironment* environment() const { return environment_.get(); }
-  // The CIE overcast sky, if any (also at infinity; at most one of the two).
-  const CieOvercastSky* sky() const { return sky_.get(); }
+  // The lights at infinity (uniform environments, skies), in scene order; all
+  // of them are also in lights(). Every ray that escapes the scene sees each.
+  const std::vector<const InfiniteLight*>& infinite_lights() const { return infinite_lights_; }
   bool has_specular() const { return has_specular_; }
   bool has_dispersion() const { return has_dispersion_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -48,10 +46,9 @@ class Scene {
   std::vector<ShapeBinding> bindings_;
   std::vector<std::unique_ptr<AreaLight>> area_lights_;
   std::vector<std::unique_ptr<PointLight>> point_lights_;
-  std::vector<std::unique_ptr<const Light>> other_lights_;  // spot, directional
+  std::vector<std::unique_ptr<const Light>> other_lights_;  // spot, directional, environment, sky
   std::vector<std::shared_ptr<const Light>> shared_lights_;  // built at load time (goniometric)
-  std::unique_ptr<UniformEnvironment> environment_;
-  std::unique_ptr<CieOvercastSky> sky_;
+  std::vector<const InfiniteLight*> infinite_lights_;       // owned by other_lights_
   std::vector<const Light*> lights_;
   LightSampler sampler_;
   bool has_specular_ = false;

@@ -156,3 +156,32 @@ TEST(ProbeAnalytic, OvercastSkyHorizontalIlluminance) {
 
 }  // namespace
 }  // namespace candela
+
+namespace candela {
+namespace {
+
+// 5c. Two lights at infinity together, a uniform environment of luminance L and an overcast sky of horizontal
+//     illuminance E_sky: their illuminances add, E = pi L + E_sky on a horizontal upward probe (NEE to each light,
+//     the hemisphere ray escaping to both, each MIS-weighted against its own light sample), and a large Lambertian
+//     ground of reflectance rho has luminance rho E / pi (through the path tracer: one light chosen per next-event
+//     estimate by power, escaped BSDF rays summing both with that light's selection probability in the MIS weight).
+TEST(ProbeAnalytic, EnvironmentAndOvercastSkyTogether) {
+  const double environment = kPi * 1000.0, sky = 10000.0;
+  const auto roof = measure(R"({
+    "lights": [{"type": "environment", "spectrum": "A", "luminance": 1000},
+               {"type": "overcast_sky", "horizontal_illuminance": 10000}],
+    "probes": [{"name": "roof", "type": "illuminance", "position": [0, 0, 0], "normal": [0, 1, 0]}]
+  })", 16384);
+  check(roof, 0, environment + sky, 0.0, 1e-2, "environment + sky E_h");
+  const auto ground = measure(R"({
+    "materials": {"grey": {"type": "lambert", "reflectance": 0.5}},
+    "shapes": [{"type": "rectangle", "corner": [-100, 0, 100], "edge1": [200, 0, 0], "edge2": [0, 0, -200], "material": "grey"}],
+    "lights": [{"type": "environment", "spectrum": "A", "luminance": 1000},
+               {"type": "overcast_sky", "horizontal_illuminance": 10000}],
+    "probes": [{"name": "ground", "type": "luminance", "position": [0, 1, 0], "direction": [0, -1, 0], "aperture": 1}]
+  })", 16384);
+  check(ground, 0, 0.5 * (environment + sky) / kPi, 0.0, 1e-2, "ground under env + sky");
+}
+
+}  // namespace
+}  // namespace candela

@@ -67,6 +67,19 @@ TEST(SceneLights, DirectionalIlluminanceOrIrradiance) {
   EXPECT_TRUE(Scene::build(b)->lights()[0]->is_delta());
 }
 
+// Lights at infinity may be combined: each is in lights() and, in scene order, in infinite_lights().
+TEST(SceneLights, SeveralLightsAtInfinity) {
+  const auto scene = Scene::build(lights(R"({"type": "overcast_sky", "zenith_luminance": 3000},
+                                            {"type": "point", "position": [0, 2, 0], "intensity": 100},
+                                            {"type": "environment", "luminance": 10},
+                                            {"type": "overcast_sky", "horizontal_illuminance": 500, "up": [0, 0, 1]})"));
+  ASSERT_EQ(scene->lights().size(), 4u);
+  ASSERT_EQ(scene->infinite_lights().size(), 3u);
+  EXPECT_EQ(scene->infinite_lights()[0], scene->lights()[0]);
+  EXPECT_EQ(scene->infinite_lights()[1], scene->lights()[2]);
+  EXPECT_EQ(scene->infinite_lights()[2], scene->lights()[3]);
+}
+
 TEST(SceneLights, ErrorsNameTheKey) {
   EXPECT_NE(error_of(R"({"type": "spot", "position": [0, 0, 0], "direction": [0, -1, 0], "cone_angle": 30,
                          "falloff_start": 40, "intensity": 1})")
