@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "geometry/geometry_scene.h"
+#include "support/test_random.h"
 #include "test_support.h"
 
 namespace candela {
@@ -19,7 +20,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr int kSamples = 200000;
 
 // |estimate - exact| <= 4 sigma, with a floor for zero-variance estimators.
-void expect_within_4_sigma(const testing::RunningStats& s, double exact, const char* what) {
+void expect_within_4_sigma(const test::MeanEstimator& s, double exact, const char* what) {
   const double allowed = 4.0 * s.standard_error() + 1e-6 * std::abs(exact);
   EXPECT_NEAR(s.mean(), exact, allowed) << what << " (se " << s.standard_error() << ")";
 }
@@ -89,7 +90,7 @@ TEST(geometry_ShapeSampling, AreaSamplersAreUniformWithExactPdf) {
     scene.commit();
     EXPECT_NEAR(scene.shape_area(id), ac.exact_area, 1e-9 * ac.exact_area) << ac.name;
     testing::Rng rng(++seed);
-    testing::RunningStats area, cx, cy, cz, second, tri0;
+    test::MeanEstimator area, cx, cy, cz, second, tri0;
     for (int i = 0; i < kSamples; ++i) {
       const AreaSample s = scene.sample_shape_area(id, rng.uniform2());
       area.add(1.0 / s.pdf_area);
@@ -145,7 +146,7 @@ TEST(geometry_ShapeSampling, SphereSolidAngleFromOutside) {
     testing::Rng rng(++seed);
     // Omega = E[1 / pdf]; and E[f / pdf] for f = cos^4 of the angle to the
     // axis, whose exact integral over the cone is 2 pi (1 - cos^5 theta_max) / 5.
-    testing::RunningStats omega, moment;
+    test::MeanEstimator omega, moment;
     const glm::dvec3 axis = glm::normalize(glm::dvec3(sphere.center) - glm::dvec3(ref));
     int bad = 0;
     for (int i = 0; i < kSamples; ++i) {
@@ -198,7 +199,7 @@ TEST(geometry_ShapeSampling, SphereFromInsideUsesAreaSampling) {
   scene.commit();
   const glm::vec3 ref(0.5f, -0.3f, 0.9f);
   testing::Rng rng(6);
-  testing::RunningStats omega;
+  test::MeanEstimator omega;
   for (int i = 0; i < kSamples; ++i) {
     const auto s = scene.sample_shape(id, ref, rng.uniform2());
     ASSERT_TRUE(s);
@@ -225,7 +226,7 @@ TEST(geometry_ShapeSampling, PlanarSolidAnglesMatchClosedForms) {
     const glm::dvec3 c = b + glm::dvec3(rect.edge2);
     const double exact = triangle_solid_angle(a, b, c) + triangle_solid_angle(a, c, d);
     testing::Rng rng(++seed);
-    testing::RunningStats omega;
+    test::MeanEstimator omega;
     for (int i = 0; i < kSamples; ++i) {
       const auto s = scene.sample_shape(id, ref, rng.uniform2());
       ASSERT_TRUE(s);
@@ -247,7 +248,7 @@ TEST(geometry_ShapeSampling, PlanarSolidAnglesMatchClosedForms) {
     const double hd = glm::length(glm::dvec3(ref) - glm::dvec3(disk.center));
     const double exact = 2.0 * kPi * (1.0 - hd / std::sqrt(hd * hd + 1.69));
     testing::Rng rng(++seed);
-    testing::RunningStats omega;
+    test::MeanEstimator omega;
     for (int i = 0; i < kSamples; ++i) {
       const auto s = scene.sample_shape(id, ref, rng.uniform2());
       ASSERT_TRUE(s);
@@ -272,7 +273,7 @@ TEST(geometry_ShapeSampling, PlanarSolidAnglesMatchClosedForms) {
       exact += triangle_solid_angle(v(0), v(1), v(2));
     }
     testing::Rng rng(++seed);
-    testing::RunningStats omega;
+    test::MeanEstimator omega;
     for (int i = 0; i < kSamples; ++i) {
       const auto s = scene.sample_shape(id, ref, rng.uniform2());
       ASSERT_TRUE(s);

@@ -1,6 +1,7 @@
 #pragma once
-// Shared helpers for the geometry tests: a seeded generator and running
-// statistics for Monte Carlo checks.
+// Shared helpers for the geometry tests: a seeded generator of the points
+// and directions they need (float, glm). Running statistics for Monte Carlo
+// checks are support/test_random.h's MeanEstimator.
 
 #include <cmath>
 #include <cstdint>
@@ -41,26 +42,6 @@ class Rng {
 
  private:
   std::mt19937 engine_;
-};
-
-// Mean and standard error of a stream of samples.
-class RunningStats {
- public:
-  void add(double x) {
-    ++n_;
-    const double delta = x - mean_;
-    mean_ += delta / static_cast<double>(n_);
-    m2_ += delta * (x - mean_);
-  }
-  double mean() const { return mean_; }
-  double standard_error() const {
-    return n_ > 1 ? std::sqrt(m2_ / static_cast<double>(n_ - 1) / static_cast<double>(n_)) : 0.0;
-  }
-  long count() const { return n_; }
-
- private:
-  long n_ = 0;
-  double mean_ = 0.0, m2_ = 0.0;
 };
 
 }  // namespace candela::testing
