@@ -146,6 +146,7 @@ int run(const MeasureOptions& opt) {
   s.seed = opt.seed;
   s.threads = opt.threads;
   s.tracer.max_depth = d.render.max_depth;
+  if (d.render.roulette_threshold) s.tracer.roulette_threshold = static_cast<float>(*d.render.roulette_threshold);
   s.cancel = &g_measure_interrupted;
   g_measure_interrupted = false;
   auto previous = std::signal(SIGINT, on_measure_interrupt);

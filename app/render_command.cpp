@@ -75,6 +75,8 @@ int run(const RenderOptions& opt) {
   RenderSettingsResolved settings;
   settings.spp = opt.spp.value_or(d.render.spp);
   settings.tracer.max_depth = d.render.max_depth;
+  if (d.render.roulette_threshold)
+    settings.tracer.roulette_threshold = static_cast<float>(*d.render.roulette_threshold);
   settings.seed = opt.seed.value_or(d.render.seed);
   settings.threads = opt.threads.value_or(0);
   Film film(c.width, c.height, bins);

@@ -59,6 +59,7 @@ void time_to_error(benchmark::State& state, const char* json, double rel_error, 
   s.rel_error = rel_error;
   s.threads = threads;
   s.tracer.max_depth = l.d.render.max_depth;
+  if (l.d.render.roulette_threshold) s.tracer.roulette_threshold = static_cast<float>(*l.d.render.roulette_threshold);
   double samples = 0, err = 0;
   for (auto _ : state) {
     const ProbeRun run = run_probes(*l.scene, l.d.probes, s);

@@ -34,6 +34,9 @@ struct RenderSettings {
   int spp = 64;
   int max_depth = 16;  // scattering events; 1 = direct lighting only
   std::uint64_t seed = 0;
+  // Russian-roulette throughput threshold (PathTracerSettings); unset: the
+  // command's own default.
+  std::optional<double> roulette_threshold;
 };
 
 struct ShapeDescription {

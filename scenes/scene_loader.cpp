@@ -48,6 +48,7 @@ RenderSettings parse_render(JsonObject o) {
   r.spp = o.integer_or("spp", r.spp, 1, 1 << 24);
   r.max_depth = o.integer_or("max_depth", r.max_depth, 1, 1000000);
   r.seed = static_cast<std::uint64_t>(o.integer_or("seed", 0, 0, 2147483647));
+  r.roulette_threshold = o.optional_number("roulette_threshold", {0.0, 1.0, true});
   o.finish();
   return r;
 }

@@ -49,7 +49,7 @@ TEST(ProbeAnalytic, IntegratingSphere) {
       "probes": [{"name": "wall", "type": "illuminance", "position": [0, -1, 0], "normal": [0, 1, 0]}]
     })", rho);
     const double exact = 1000.0 / (4 * kPi * (1 - rho));
-    check(measure(json, rho > 0.6 ? 65536 : 16384), 0, exact, 0.0, 1e-2, rho > 0.6 ? "sphere rho 0.9" : "sphere rho 0.5");
+    check(measure(json, 4096), 0, exact, 0.0, 1e-2, rho > 0.6 ? "sphere rho 0.9" : "sphere rho 0.5");
   }
 }
 
