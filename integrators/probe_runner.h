@@ -25,9 +25,10 @@ struct ProbeRunSettings {
   std::uint64_t seed = 0;
   int threads = 0;
   // Probes stop paths by Russian roulette only once their throughput is
-  // below 0.1 (images: 1). Time to a 0.1 % standard error, 1 thread, in one
-  // run: integrating sphere rho 0.9, 1.0 s at threshold 1 -> 0.19 s at 0.1;
-  // the office's 108-point grid to 1 %, 1.8 s -> 1.65 s (0.3: 1.4 s).
+  // below 0.1 (images: 1). Measured with `candela measure --threads 1` in one
+  // run: integrating sphere rho 0.9 to a 0.2 % standard error, 1.01 s at
+  // threshold 1, 0.18 s at 0.3, 0.056 s at 0.1; the office's 108-point grid
+  // to 1 %, 1.81 s, 1.36 s and 1.65 s.
   PathTracerSettings tracer{.roulette_threshold = 0.1f};
   const std::atomic<bool>* cancel = nullptr;
 };
