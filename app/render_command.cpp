@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -13,6 +14,7 @@
 #include <stdexcept>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include "candela/default_scene.h"
 #include "imaging/display_pipeline.h"
@@ -118,6 +120,20 @@ int run(const RenderOptions& opt) {
   const auto written = write_exr(opt.output, image, meta);
   if (written.non_finite_values)
     std::cerr << "candela render: warning: " << written.non_finite_values << " non-finite values written as 0\n";
+  // The image's error bar in one figure: the median over pixels with Y > 0
+  // of the relative standard error of Y.
+  std::vector<double> relative;
+  for (int y = 0; y < c.height; ++y)
+    for (int x = 0; x < c.width; ++x) {
+      const double lum = image.xyz(x, y).y;
+      if (lum > 0.0 && std::isfinite(lum)) relative.push_back(image.y_standard_error(x, y) / lum);
+    }
+  if (!relative.empty()) {
+    auto mid = relative.begin() + static_cast<std::ptrdiff_t>(relative.size() / 2);
+    std::nth_element(relative.begin(), mid, relative.end());
+    std::cerr << "candela render: median relative standard error of Y " << 100.0 * *mid << " % (" << relative.size()
+              << " lit pixels; per pixel in channel " << kYStandardErrorChannel << ")\n";
+  }
   std::cerr << "candela render: wrote " << opt.output << " (" << c.width << "x" << c.height << ", " << min_spp
             << (stats.stopped_early ? "+" : "") << " spp, " << stats.seconds << " s, " << static_cast<double>(stats.paths) / stats.seconds / 1e6
             << " M paths/s)\n";
@@ -136,7 +152,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "Render a scene to an EXR in absolute units (Y = luminance, cd/m2)");
   cmd->add_option("scene", opt->scene, "Scene file (JSON); default: the built-in Cornell box");
-  cmd->add_option("-o,--output", opt->output, "Output EXR (32-bit float: X Y Z, R G B, spectral S0.*)")
+  cmd->add_option("-o,--output", opt->output, "Output EXR (32-bit float: X Y Z, R G B, stderr.Y, spectral S0.*)")
       ->capture_default_str();
   cmd->add_option("--spp", opt->spp, "Samples per pixel (overrides the scene)")->check(CLI::PositiveNumber);
   cmd->add_option("--time", opt->time_s, "Stop after this many seconds, keeping the samples so far")

@@ -40,6 +40,10 @@ Imf::Header make_header(const XyzImage& image, const RenderMetadata& metadata,
   for (const char* n : kXyzNames) header.channels().insert(n, Imf::Channel(Imf::FLOAT));
   for (const char* n : kRgbNames) header.channels().insert(n, Imf::Channel(Imf::FLOAT));
   for (const std::string& n : spectral_names) header.channels().insert(n, Imf::Channel(Imf::FLOAT));
+  if (image.has_y_standard_error()) {
+    header.channels().insert(kYStandardErrorChannel, Imf::Channel(Imf::FLOAT));
+    header.insert(kStandardErrorUnitsKey, Imf::StringAttribute(kStandardErrorUnits));
+  }
 
   Imf::addChromaticities(header, Imf::Chromaticities());  // Rec.709 primaries, D65: the R, G, B channels
   Imf::addWhiteLuminance(header, 1.0f);                    // RGB (1, 1, 1) is 1 cd/m^2
@@ -73,6 +77,7 @@ std::size_t write_pixels(Imf::OutputFile& file, const XyzImage& image,
   const std::size_t bins = image.bin_count();
   const std::size_t strip_pixels = static_cast<std::size_t>(w) * kStripRows;
   std::vector<float> xyz(3 * strip_pixels), rgb(3 * strip_pixels), spectral(bins * strip_pixels);
+  std::vector<float> y_error(image.has_y_standard_error() ? strip_pixels : 0);
   const auto& m = linear_srgb().xyz_to_rgb_matrix().m;
   const std::size_t px_stride = 3 * sizeof(float);
   const std::size_t bin_stride = bins * sizeof(float);
@@ -98,6 +103,12 @@ std::size_t write_pixels(Imf::OutputFile& file, const XyzImage& image,
       replaced += replace_non_finite_with_zero(std::span<float>(spectral).first(bins * count));
     }
 
+    if (!y_error.empty()) {
+      const auto src = image.y_standard_error_values().subspan(first, count);
+      std::copy(src.begin(), src.end(), y_error.begin());
+      replaced += replace_non_finite_with_zero(std::span<float>(y_error).first(count));
+    }
+
     const IMATH_NAMESPACE::V2i origin(0, y0);
     Imf::FrameBuffer fb;
     for (std::size_t c = 0; c < 3; ++c) {
@@ -106,6 +117,9 @@ std::size_t write_pixels(Imf::OutputFile& file, const XyzImage& image,
     }
     for (std::size_t b = 0; b < bins; ++b)
       fb.insert(spectral_names[b], Imf::Slice::Make(Imf::FLOAT, spectral.data() + b, origin, w, rows, bin_stride));
+    if (!y_error.empty())
+      fb.insert(kYStandardErrorChannel,
+                Imf::Slice::Make(Imf::FLOAT, y_error.data(), origin, w, rows, sizeof(float)));
     file.setFrameBuffer(fb);
     file.writePixels(rows);
   }

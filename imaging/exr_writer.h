@@ -37,6 +37,11 @@ inline constexpr const char* kRgbUnits =
 inline constexpr const char* kSpectralUnitsKey = "candela.units.spectral";
 inline constexpr const char* kSpectralUnits = "W m^-2 sr^-1 nm^-1 (spectral radiance, mean over each bin)";
 inline constexpr const char* kSpectralBinningKey = "candela.spectral.binning";  // "start:end:step" nm
+// The standard-error layer (when the image has one): channel "stderr.Y".
+inline constexpr const char* kYStandardErrorChannel = "stderr.Y";
+inline constexpr const char* kStandardErrorUnitsKey = "candela.units.stderr";
+inline constexpr const char* kStandardErrorUnits =
+    "cd/m^2: standard error of the pixel's mean luminance Y (sample standard deviation / sqrt(samples))";
 
 struct ExrWriteResult {
   // Values replaced by 0 because they were NaN or infinite (in any channel,

@@ -10,6 +10,9 @@
 // Layout: row-major, row 0 at the top (the order of EXR and PNG scanlines).
 // xyz_values() holds X, Y, Z interleaved per pixel; spectral_values() holds
 // bin_count() values per pixel, so a pixel's spectrum is contiguous.
+//
+// Optionally, the standard error of each pixel's Y (cd/m^2): the error bar of
+// a Monte Carlo estimate, one value per pixel.
 
 #include <cstddef>
 #include <optional>
@@ -56,6 +59,13 @@ class XyzImage {
   std::span<float> spectral_values() noexcept { return spectral_; }
   std::span<const float> spectral_values() const noexcept { return spectral_; }
 
+  // The standard-error layer: absent until add_y_standard_error() (all 0).
+  bool has_y_standard_error() const noexcept { return !y_error_.empty(); }
+  void add_y_standard_error() { y_error_.assign(pixel_count(), 0.0f); }
+  float y_standard_error(int x, int y) const noexcept { return y_error_[index(x, y)]; }
+  void set_y_standard_error(int x, int y, float value) noexcept { y_error_[index(x, y)] = value; }
+  std::span<const float> y_standard_error_values() const noexcept { return y_error_; }
+
  private:
   std::size_t index(int x, int y) const noexcept {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
@@ -66,6 +76,7 @@ class XyzImage {
   std::vector<double> bin_centres_;
   std::optional<SpectralBinning> binning_;
   std::vector<float> spectral_;
+  std::vector<float> y_error_;
 };
 
 }  // namespace candela

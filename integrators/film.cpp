@@ -53,11 +53,13 @@ double Film::spectral(int x, int y, std::size_t b) const {
 
 XyzImage Film::to_image() const {
   XyzImage image = bins_ ? XyzImage(width_, height_, *bins_) : XyzImage(width_, height_);
+  image.add_y_standard_error();
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) {
       double v[3];
       xyz(x, y, v);
       image.set_xyz(x, y, {v[0], v[1], v[2]});
+      image.set_y_standard_error(x, y, static_cast<float>(y_standard_error(x, y)));
       if (bins_) {
         auto s = image.spectrum(x, y);
         for (std::size_t b = 0; b < s.size(); ++b) s[b] = static_cast<float>(spectral(x, y, b));

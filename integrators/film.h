@@ -35,7 +35,8 @@ class Film {
   double y_standard_error(int x, int y) const;
   // Mean spectral radiance of bin b, W m^-2 sr^-1 nm^-1.
   double spectral(int x, int y, std::size_t b) const;
-  // The pixel means as an image (with the spectral layer when binned).
+  // The pixel means as an image, with each pixel's standard error of Y (and
+  // the spectral layer when binned).
   XyzImage to_image() const;
 
  private:

@@ -64,6 +64,49 @@ TEST(RenderOutput, ExrChannelsAttributesAndSpectralConsistency) {
   }
 }
 
+// The per-pixel error bars are calibrated: two renders with different seeds
+// differ at each pixel by z = (Y1 - Y2) / sqrt(se1^2 + se2^2), which should
+// be about standard normal, so about 95 % of the pixels have |z| < 2 (with 32
+// samples per pixel the estimated errors make z slightly heavier-tailed).
+TEST(RenderOutput, StandardErrorChannelIsCalibrated) {
+  const fs::path dir = fs::path(testing::TempDir()) / "candela_render_stderr";
+  fs::create_directories(dir);
+  const fs::path scene = dir / "scene.json";
+  std::ofstream(scene) << R"({
+    "camera": {"position": [0, 0.5, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40, "resolution": [32, 32]},
+    "render": {"spp": 32},
+    "materials": {"w": {"type": "lambert", "reflectance": 0.7}, "g": {"type": "modified_phong", "kd": 0.3, "ks": 0.5, "exponent": 20}},
+    "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 0.8, "material": "g"},
+               {"type": "rectangle", "corner": [-3, -0.8, 3], "edge1": [6, 0, 0], "edge2": [0, 0, -6], "material": "w"}],
+    "lights": [{"type": "point", "position": [1, 2, 1], "intensity": 100},
+               {"type": "environment", "spectrum": "D65", "luminance": 10}]
+  })";
+  ExrChannels runs[2];
+  for (int i = 0; i < 2; ++i) {
+    const fs::path exr = dir / ("seed" + std::to_string(i) + ".exr");
+    const auto r = test::run_candela("render " + scene.string() + " -o " + exr.string() + " --seed " + std::to_string(i + 1), true);
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    EXPECT_NE(r.out.find("median relative standard error of Y"), std::string::npos) << r.out;
+    runs[i] = read_exr_channels(exr);
+    ASSERT_TRUE(runs[i].channels.count("stderr.Y"));
+    EXPECT_TRUE(runs[i].attributes.count("candela.units.stderr"));
+  }
+  int within = 0, counted = 0;
+  for (std::size_t p = 0; p < runs[0].channels.at("Y").size(); ++p) {
+    const double s1 = runs[0].channels.at("stderr.Y")[p], s2 = runs[1].channels.at("stderr.Y")[p];
+    const double s = std::sqrt(s1 * s1 + s2 * s2);
+    if (!(s > 0.0)) continue;
+    const double z = (runs[0].channels.at("Y")[p] - runs[1].channels.at("Y")[p]) / s;
+    ++counted;
+    within += std::abs(z) < 2.0;
+  }
+  ASSERT_GT(counted, 900);
+  const double fraction = static_cast<double>(within) / counted;
+  std::printf("pixels with |z| < 2: %.4f of %d\n", fraction, counted);
+  EXPECT_GT(fraction, 0.90);
+  EXPECT_LT(fraction, 0.985);
+}
+
 // A render stopped by --time or by Ctrl-C (SIGINT) still writes a complete
 // image of the samples computed so far.
 TEST(RenderOutput, StoppedRendersKeepWhatWasComputed) {
