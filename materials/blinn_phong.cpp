@@ -4,7 +4,6 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numbers>
-#include <sstream>
 
 #include "materials/glossy_lobe.h"
 
@@ -12,100 +11,31 @@ namespace candela {
 namespace {
 
 constexpr const char* kModel = "blinn_phong";
-// Guard of the 1 / (N . Ψ) factor at grazing incidence.
-constexpr double kMinCos = 1e-7;
+
+// The lobe's normalisation: ∫_{H+} (N . H)^n dwi at wo = N is
+// 8 pi (1 - 2^{-(n+2)/2}) / (n + 2) (derivation in the header).
+double albedo_per_course_ks(double n) {
+  return 8.0 * std::numbers::pi * -std::expm1(-0.5 * (n + 2.0) * std::numbers::ln2) / (n + 2.0);
+}
 
 }  // namespace
 
-BlinnPhong::BlinnPhong(Spectrum kd, Spectrum ks, double n, bool normalized)
-    : kd_(std::move(kd)), ks_(std::move(ks)), n_(n), normalized_(normalized) {
-  check_unit_spectrum(kModel, "kd", kd_);
-  check_unit_spectrum(kModel, "ks", ks_);
-  check_exponent(kModel, "n", n_);
-  // ∫_{H+} (N . H)^n dwi at wo = N = 8 pi (1 - 2^{-(n+2)/2}) / (n + 2) (derivation in the header).
-  const double albedo_per_course_ks =
-      8.0 * std::numbers::pi * -std::expm1(-0.5 * (n_ + 2.0) * std::numbers::ln2) / (n_ + 2.0);
-  scale_ = normalized_ ? 1.0 / albedo_per_course_ks : 1.0;
-  glossy_energy_ = normalized_ ? 1.0 : albedo_per_course_ks;
-}
-
-double BlinnPhong::glossy(const glm::dvec3& o, const glm::dvec3& i) const {
+double BlinnPhongLobe::value(const glm::dvec3& o, const glm::dvec3& i) const {
   // k_s (N . H)^n / (N . Ψ) with Ψ = wi (lecture, "Модель Блинна-Фонга"); the
   // 1 / (N . Ψ) guarded at grazing incidence.
   const glm::dvec3 h = glm::normalize(o + i);
-  return scale_ * cosine_power(h.z, n_) / std::max(i.z, kMinCos);
+  return scale * cosine_power(h.z, n) / std::max(i.z, kMinIncidentCosine);
 }
 
-double BlinnPhong::glossy_pdf(const glm::dvec3& o, const glm::dvec3& i) const {
-  const glm::dvec3 h = glm::normalize(o + i);
-  const double o_dot_h = glm::dot(o, h);  // = |wo + wi| / 2 > 0 for wo, wi on the same side
-  // pdf(wi) = pdf(H) / (4 (wo . H)) (Walter et al. 2007, eq. 14).
-  return o_dot_h > 0.0 ? cosine_power_pdf(h.z, n_) / (4.0 * o_dot_h) : 0.0;
-}
+template class DiffuseGlossyMixture<BlinnPhongLobe>;
 
-SampledSpectrum BlinnPhong::eval(const glm::vec3& wo, const glm::vec3& wi, const SampledWavelengths& lambda) const {
-  if (!same_hemisphere(wo, wi)) return SampledSpectrum(0.0f);
-  const bool flip = wo.z < 0.0f;  // both sides reflect (bsdf.h)
-  return diffuse_plus_glossy(kd_.sample(lambda), ks_.sample(lambda),
-                             glossy(upper_frame(wo, flip), upper_frame(wi, flip)));
-}
-
-float BlinnPhong::pdf(const glm::vec3& wo, const glm::vec3& wi, const SampledWavelengths& lambda) const {
-  if (!same_hemisphere(wo, wi)) return 0.0f;
-  const bool flip = wo.z < 0.0f;
-  const glm::dvec3 o = upper_frame(wo, flip), i = upper_frame(wi, flip);
-  return mixture_pdf(probabilities(kd_.sample(lambda), ks_.sample(lambda)), i.z, glossy_pdf(o, i));
-}
-
-std::optional<BsdfSample> BlinnPhong::sample(const glm::vec3& wo, float u_lobe, const glm::vec2& u,
-                                             SampledWavelengths& lambda) const {
-  if (wo.z == 0.0f) return std::nullopt;
-  const bool flip = wo.z < 0.0f;
-  const glm::dvec3 o = upper_frame(wo, flip);
-  const SampledSpectrum kd = kd_.sample(lambda), ks = ks_.sample(lambda);
-  const LobeProbabilities q = probabilities(kd, ks);
-  glm::dvec3 i;
-  if (u_lobe < q.diffuse) {
-    i = sample_cosine_hemisphere_d(u);
-  } else if (u_lobe < q.diffuse + q.glossy) {
-    const glm::dvec3 h = sample_cosine_power({0.0, 0.0, 1.0}, n_, u);
-    const double o_dot_h = glm::dot(o, h);
-    if (!(o_dot_h > 0.0)) return std::nullopt;  // wo behind the microfacet: absorbed
-    i = 2.0 * o_dot_h * h - o;                  // reflection about H
-  } else {
-    return std::nullopt;  // absorbed (q3)
-  }
-  if (!(i.z > 0.0)) return std::nullopt;  // below the surface: absorbed
-  BsdfSample s;
-  s.wi = caller_frame(i, flip);
-  // pdf and f of the float direction returned, exactly as pdf() and eval() compute them.
-  const glm::dvec3 i_returned = upper_frame(s.wi, flip);
-  if (!(i_returned.z > 0.0)) return std::nullopt;
-  s.pdf = mixture_pdf(q, i_returned.z, glossy_pdf(o, i_returned));
-  if (!(s.pdf > 0.0f)) return std::nullopt;
-  s.f = diffuse_plus_glossy(kd, ks, glossy(o, i_returned));  // the full BSDF: weight() is the mixture estimator
-  return s;
-}
-
-std::optional<BsdfSample> BlinnPhong::sample_importance(const glm::vec3& wo, float u_lobe, const glm::vec2& u,
-                                                        SampledWavelengths& lambda) const {
-  // The adjoint BSDF f*(wo, wi) = f(wi, wo) (Veach 1997, "Robust Monte Carlo methods for light transport simulation",
-  // ch. 3 and 5), sampled with sample()'s density.
-  std::optional<BsdfSample> s = sample(wo, u_lobe, u, lambda);
-  if (s) s->f = eval(s->wi, wo, lambda);
-  return s;
-}
-
-LobeProbabilities BlinnPhong::probabilities(const SampledSpectrum& kd, const SampledSpectrum& ks) const {
-  // q1 = mean kd over the path's wavelengths, q2 = mean ks times the largest glossy albedo per unit ks.
-  return lobe_probabilities(kd.average(), ks.average() * glossy_energy_);
+BlinnPhong::BlinnPhong(Spectrum kd, Spectrum ks, double n, bool normalized)
+    : DiffuseGlossyMixture(std::move(kd), std::move(ks), BlinnPhongLobe(n, albedo_per_course_ks(n), normalized)) {
+  check_cosine_power_parameters(kModel, this->kd(), this->ks(), n);
 }
 
 std::string BlinnPhong::describe() const {
-  std::ostringstream d;
-  d << "blinn_phong (original; not reciprocal, not energy conserving; kd " << kd_.describe() << ", ks "
-    << ks_.describe() << ", n " << n_ << ", " << (normalized_ ? "normalized" : "raw") << ")";
-  return d.str();
+  return describe_cosine_power_model(kModel, "original; not reciprocal, not energy conserving", kd(), ks(), lobe());
 }
 
 }  // namespace candela

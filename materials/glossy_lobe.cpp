@@ -92,4 +92,18 @@ void check_energy(const std::string& model, const std::string& label, const Spec
   }
 }
 
+void check_cosine_power_parameters(const std::string& model, const Spectrum& kd, const Spectrum& ks, double n) {
+  check_unit_spectrum(model, "kd", kd);
+  check_unit_spectrum(model, "ks", ks);
+  check_exponent(model, "n", n);
+}
+
+std::string describe_cosine_power_model(const std::string& model, const std::string& claims, const Spectrum& kd,
+                                        const Spectrum& ks, const CosinePowerLobe& lobe) {
+  std::ostringstream d;
+  d << model << " (" << claims << "; kd " << kd.describe() << ", ks " << ks.describe() << ", n " << lobe.n << ", "
+    << (lobe.normalized ? "normalized" : "raw") << ")";
+  return d.str();
+}
+
 }  // namespace candela

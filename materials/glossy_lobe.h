@@ -11,12 +11,18 @@
 //    KU Leuven report CW 197).
 //  * The course's choice between the diffuse lobe, the glossy lobe and
 //    absorption (global-illumination lecture, "Вторичное освещение - 7, 8":
-//    probabilities q1, q2, q3 = 1 - q1 - q2).
+//    probabilities q1, q2, q3 = 1 - q1 - q2), assembled by
+//    DiffuseGlossyMixture (diffuse_glossy_mixture.h).
+//  * The course's cos^n glossy lobes as lobes of that mixture, in its two
+//    parameterisations of k_s, sampled around the mirror direction (Phong,
+//    modified Phong) or through the half vector (Blinn-Phong, modified
+//    Blinn-Phong); a model adds only the lobe's value.
 //  * Load-time parameter checks with messages naming the model.
 //
 // Internally the models compute in double and return float; results that
 // would overflow float are clamped to its largest finite value.
 
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <numbers>
@@ -73,7 +79,7 @@ struct LobeProbabilities {
 };
 LobeProbabilities lobe_probabilities(double diffuse_energy, double glossy_energy);
 
-// The pieces every diffuse + glossy model assembles, written once so that
+// The pieces DiffuseGlossyMixture assembles, written once so that its
 // sample() and eval() / pdf() give bit-identical values:
 // f = kd / pi + ks f_glossy, and pdf = q1 cos(wi) / pi + q2 p_glossy.
 inline SampledSpectrum diffuse_plus_glossy(const SampledSpectrum& kd, const SampledSpectrum& ks, double glossy) {
@@ -93,8 +99,80 @@ void check_exponent(const std::string& model, const std::string& name, double n)
 void check_energy(const std::string& model, const std::string& label, const Spectrum& kd, const Spectrum& ks,
                   double scale = 1.0);
 
+// The checks every cos^n model of the course makes first: kd and ks with
+// check_unit_spectrum(), the exponent n with check_exponent().
+void check_cosine_power_parameters(const std::string& model, const Spectrum& kd, const Spectrum& ks, double n);
+
 // The largest exponent accepted: beyond it the lobe is narrower than what a
 // float direction resolves.
 inline constexpr double kMaxExponent = 1e6;
+
+// Reflection of wo = o about the unit half vector h, 2 (o . h) h - o; the zero
+// vector (a direction the mixture absorbs) when o is behind h (wo behind the
+// microfacet). Walter et al. 2007 ("Microfacet models for refraction through
+// rough surfaces"), eq. 14: pdf(wi) = pdf(h) / (4 (wo . h)).
+inline glm::dvec3 reflect_about_half_vector(const glm::dvec3& o, const glm::dvec3& h) {
+  const double o_dot_h = glm::dot(o, h);
+  if (!(o_dot_h > 0.0)) return glm::dvec3(0.0);
+  return 2.0 * o_dot_h * h - o;
+}
+
+// Guard of the 1 / (N . Ψ) factor of the course's original Phong and
+// Blinn-Phong: it is evaluated as 1 / max(N . Ψ, 1e-7), finite at grazing incidence.
+inline constexpr double kMinIncidentCosine = 1e-7;
+
+// A cos^n glossy lobe of the course (phong.h, blinn_phong.h, modified_phong.h,
+// modified_blinn_phong.h) in its two parameterisations, given A, the model's
+// glossy albedo at normal incidence per unit of the course's k_s (the largest
+// over all incidences for these lobes):
+//  * normalized: ks is that albedo, so k_s = ks / A (scale = 1 / A) and the
+//    largest glossy albedo per unit ks is 1;
+//  * raw: ks is the course's k_s itself (scale = 1), the lobe's peak in sr^-1,
+//    and the largest glossy albedo per unit ks is A.
+// max_energy() is what DiffuseGlossyMixture multiplies the mean of ks by for q2.
+struct CosinePowerLobe {
+  CosinePowerLobe(double exponent, double albedo_per_course_ks, bool normalized_ks)
+      : n(exponent),
+        normalized(normalized_ks),
+        scale(normalized_ks ? 1.0 / albedo_per_course_ks : 1.0),
+        max_albedo(normalized_ks ? 1.0 : albedo_per_course_ks) {}
+  double max_energy() const { return max_albedo; }
+
+  double n;           // the exponent
+  bool normalized;    // the parameterisation of ks
+  double scale;       // the course's k_s per unit ks
+  double max_albedo;  // the largest glossy albedo per unit ks
+};
+
+// "<model> (<claims>; kd ..., ks ..., n ..., normalized|raw)": describe() of a cos^n model.
+std::string describe_cosine_power_model(const std::string& model, const std::string& claims, const Spectrum& kd,
+                                        const Spectrum& ks, const CosinePowerLobe& lobe);
+
+// Sampled proportional to cos^n around the mirror direction R(wo) of wo = o
+// (Phong, modified Phong): the density (n + 1) / (2 pi) cos^n(wi, R(wo)) for
+// wi = i (R(Ψ) . Θ = Ψ . R(Θ), so it is also cos^n(R(wi), wo)).
+struct MirrorCosinePowerLobe : CosinePowerLobe {
+  using CosinePowerLobe::CosinePowerLobe;
+  glm::dvec3 sample(const glm::dvec3& o, const glm::vec2& u) const {
+    return sample_cosine_power({-o.x, -o.y, o.z}, n, u);
+  }
+  double pdf(const glm::dvec3& o, const glm::dvec3& i) const { return cosine_power_pdf(mirror_cosine(o, i), n); }
+};
+
+// Sampled through the half vector (Blinn-Phong, modified Blinn-Phong): H drawn
+// with density (n + 1) / (2 pi) (N . H)^n, wi = 2 (wo . H) H - wo, so
+// pdf(wi) = pdf(H) / (4 (wo . H)) (Walter et al. 2007, eq. 14 / pbrt 3rd ed.
+// sec. 14.1.1).
+struct HalfVectorCosinePowerLobe : CosinePowerLobe {
+  using CosinePowerLobe::CosinePowerLobe;
+  glm::dvec3 sample(const glm::dvec3& o, const glm::vec2& u) const {
+    return reflect_about_half_vector(o, sample_cosine_power({0.0, 0.0, 1.0}, n, u));
+  }
+  double pdf(const glm::dvec3& o, const glm::dvec3& i) const {
+    const glm::dvec3 h = glm::normalize(o + i);
+    const double o_dot_h = glm::dot(o, h);  // = |wo + wi| / 2 > 0 for wo, wi on the same side
+    return o_dot_h > 0.0 ? cosine_power_pdf(h.z, n) / (4.0 * o_dot_h) : 0.0;
+  }
+};
 
 }  // namespace candela

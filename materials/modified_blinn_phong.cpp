@@ -3,7 +3,6 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numbers>
-#include <sstream>
 
 #include "materials/glossy_lobe.h"
 
@@ -22,86 +21,25 @@ double ModifiedBlinnPhong::normal_incidence_albedo(double n) {
   return 8.0 * std::numbers::pi * (2.0 * one_minus_pow2(n + 4.0) / (n + 4.0) - one_minus_pow2(n + 2.0) / (n + 2.0));
 }
 
+double ModifiedBlinnPhongLobe::value(const glm::dvec3& o, const glm::dvec3& i) const {
+  // k_s (N . H)^n (lecture, "Модифицированная модель Блинна-Фонга"), k_s = scale ks.
+  const glm::dvec3 h = glm::normalize(o + i);
+  return scale * cosine_power(h.z, n);
+}
+
+template class DiffuseGlossyMixture<ModifiedBlinnPhongLobe>;
+
 ModifiedBlinnPhong::ModifiedBlinnPhong(Spectrum kd, Spectrum ks, double n, bool normalized)
-    : kd_(std::move(kd)), ks_(std::move(ks)), n_(n), normalized_(normalized) {
-  check_unit_spectrum(kModel, "kd", kd_);
-  check_unit_spectrum(kModel, "ks", ks_);
-  check_exponent(kModel, "n", n_);
-  const double albedo_per_course_ks = normal_incidence_albedo(n_);
-  scale_ = normalized_ ? 1.0 / albedo_per_course_ks : 1.0;
-  glossy_energy_ = normalized_ ? 1.0 : albedo_per_course_ks;
-  if (normalized_) check_energy(kModel, "kd + ks", kd_, ks_);
-}
-
-double ModifiedBlinnPhong::glossy(const glm::dvec3& o, const glm::dvec3& i) const {
-  // k_s (N . H)^n (lecture, "Модифицированная модель Блинна-Фонга"), k_s = scale_ ks.
-  const glm::dvec3 h = glm::normalize(o + i);
-  return scale_ * cosine_power(h.z, n_);
-}
-
-double ModifiedBlinnPhong::glossy_pdf(const glm::dvec3& o, const glm::dvec3& i) const {
-  const glm::dvec3 h = glm::normalize(o + i);
-  const double o_dot_h = glm::dot(o, h);  // = |wo + wi| / 2 > 0 for wo, wi on the same side
-  // pdf(wi) = pdf(H) / (4 (wo . H)) (Walter et al. 2007, eq. 14).
-  return o_dot_h > 0.0 ? cosine_power_pdf(h.z, n_) / (4.0 * o_dot_h) : 0.0;
-}
-
-SampledSpectrum ModifiedBlinnPhong::eval(const glm::vec3& wo, const glm::vec3& wi,
-                                         const SampledWavelengths& lambda) const {
-  if (!same_hemisphere(wo, wi)) return SampledSpectrum(0.0f);
-  const bool flip = wo.z < 0.0f;  // both sides reflect (bsdf.h)
-  return diffuse_plus_glossy(kd_.sample(lambda), ks_.sample(lambda),
-                             glossy(upper_frame(wo, flip), upper_frame(wi, flip)));
-}
-
-float ModifiedBlinnPhong::pdf(const glm::vec3& wo, const glm::vec3& wi, const SampledWavelengths& lambda) const {
-  if (!same_hemisphere(wo, wi)) return 0.0f;
-  const bool flip = wo.z < 0.0f;
-  const glm::dvec3 o = upper_frame(wo, flip), i = upper_frame(wi, flip);
-  return mixture_pdf(probabilities(kd_.sample(lambda), ks_.sample(lambda)), i.z, glossy_pdf(o, i));
-}
-
-std::optional<BsdfSample> ModifiedBlinnPhong::sample(const glm::vec3& wo, float u_lobe, const glm::vec2& u,
-                                                     SampledWavelengths& lambda) const {
-  if (wo.z == 0.0f) return std::nullopt;
-  const bool flip = wo.z < 0.0f;
-  const glm::dvec3 o = upper_frame(wo, flip);
-  const SampledSpectrum kd = kd_.sample(lambda), ks = ks_.sample(lambda);
-  const LobeProbabilities q = probabilities(kd, ks);
-  glm::dvec3 i;
-  if (u_lobe < q.diffuse) {
-    i = sample_cosine_hemisphere_d(u);
-  } else if (u_lobe < q.diffuse + q.glossy) {
-    const glm::dvec3 h = sample_cosine_power({0.0, 0.0, 1.0}, n_, u);
-    const double o_dot_h = glm::dot(o, h);
-    if (!(o_dot_h > 0.0)) return std::nullopt;  // wo behind the microfacet: absorbed
-    i = 2.0 * o_dot_h * h - o;                  // reflection about H
-  } else {
-    return std::nullopt;  // absorbed (q3)
-  }
-  if (!(i.z > 0.0)) return std::nullopt;  // below the surface: absorbed
-  BsdfSample s;
-  s.wi = caller_frame(i, flip);
-  // pdf and f of the float direction returned, exactly as pdf() and eval() compute them.
-  const glm::dvec3 i_returned = upper_frame(s.wi, flip);
-  if (!(i_returned.z > 0.0)) return std::nullopt;
-  s.pdf = mixture_pdf(q, i_returned.z, glossy_pdf(o, i_returned));
-  if (!(s.pdf > 0.0f)) return std::nullopt;
-  s.f = diffuse_plus_glossy(kd, ks, glossy(o, i_returned));  // the full BSDF: weight() is the mixture estimator
-  return s;
-}
-
-LobeProbabilities ModifiedBlinnPhong::probabilities(const SampledSpectrum& kd, const SampledSpectrum& ks) const {
-  // q1 = mean kd over the path's wavelengths, q2 = mean ks times the largest glossy albedo per unit ks.
-  return lobe_probabilities(kd.average(), ks.average() * glossy_energy_);
+    : DiffuseGlossyMixture(std::move(kd), std::move(ks),
+                           ModifiedBlinnPhongLobe(n, normal_incidence_albedo(n), normalized)) {
+  check_cosine_power_parameters(kModel, this->kd(), this->ks(), n);
+  if (normalized) check_energy(kModel, "kd + ks", this->kd(), this->ks());
 }
 
 std::string ModifiedBlinnPhong::describe() const {
-  std::ostringstream d;
-  d << "modified_blinn_phong (reciprocal, " << (normalized_ ? "energy conserving" : "raw: energy not checked")
-    << "; kd " << kd_.describe() << ", ks " << ks_.describe() << ", n " << n_ << ", "
-    << (normalized_ ? "normalized" : "raw") << ")";
-  return d.str();
+  return describe_cosine_power_model(
+      kModel, std::string("reciprocal, ") + (lobe().normalized ? "energy conserving" : "raw: energy not checked"),
+      kd(), ks(), lobe());
 }
 
 }  // namespace candela

@@ -6,9 +6,8 @@
 //
 // reciprocal (H is symmetric in Ψ and Θ) and, normalized, energy conserving.
 //
-// Parameters (both spectra in [0, 1], n in [0, 1e6]):
-//  * kd is the diffuse albedo rho_d: the diffuse term is kd / pi (the
-//    course's k_d = rho_d / pi).
+// Parameters (both spectra in [0, 1], n in [0, 1e6]); kd is the diffuse
+// albedo of diffuse_glossy_mixture.h, ks one of:
 //  * normalized (default): f = kd / pi + ks (N . H)^n / A(n) with A(n) the
 //    exact glossy albedo at normal incidence per unit k_s, so ks is that
 //    albedo. With wo = N: wi = 2 (N . H) H - N, cos(wi) = 2 cos^2 θ_H - 1,
@@ -26,50 +25,42 @@
 //    in sr^-1. Energy is conserved iff kd + A(n) ks <= 1, which is NOT checked
 //    (describe() says "raw").
 //
-// Sampling (lecture, "Вторичное освещение - 7, 8"): the diffuse lobe with
-// probability q1 = mean of kd over the path's wavelengths, cosine weighted;
-// the glossy lobe with q2 = mean of ks times the largest glossy albedo per
-// unit ks (1 normalized, A(n) raw): H drawn with density
-// (n + 1) / (2 pi) (N . H)^n, wi = 2 (wo . H) H - wo, pdf(wi) = pdf(H) / (4 (wo . H))
-// (Walter et al. 2007, eq. 14); otherwise absorbed (nullopt), as are
-// directions below the surface. pdf() is the mixture q1 p1 + q2 p2. For raw
-// parameters with q1 + q2 > 1 both are scaled to sum to 1.
+// Sampling: the course's mixture (diffuse_glossy_mixture.h) with q2 = mean of
+// ks times 1 (normalized) or A(n) (raw); the glossy lobe draws H with density
+// (n + 1) / (2 pi) (N . H)^n and reflects wo about it, as Blinn-Phong
+// (HalfVectorCosinePowerLobe in glossy_lobe.h).
 
-#include "materials/bsdf.h"
+#include <string>
+
+#include "materials/diffuse_glossy_mixture.h"
 #include "materials/glossy_lobe.h"
 #include "spectral/spectrum.h"
 
 namespace candela {
 
-class ModifiedBlinnPhong final : public Bsdf {
+// The modified Blinn-Phong glossy lobe per unit ks, (N . H)^n times the
+// lobe's peak per unit ks, sampled through H.
+struct ModifiedBlinnPhongLobe : HalfVectorCosinePowerLobe {
+  using HalfVectorCosinePowerLobe::HalfVectorCosinePowerLobe;
+  static constexpr bool kReciprocal = true;
+  double value(const glm::dvec3& o, const glm::dvec3& i) const;
+};
+
+extern template class DiffuseGlossyMixture<ModifiedBlinnPhongLobe>;  // instantiated in modified_blinn_phong.cpp
+
+class ModifiedBlinnPhong final : public DiffuseGlossyMixture<ModifiedBlinnPhongLobe> {
  public:
   // Throws std::invalid_argument ("modified_blinn_phong: ...") for kd or ks
   // outside [0, 1] anywhere in 360-830 nm, n negative, NaN, infinite or above
   // 1e6, or (normalized) kd + ks > 1 at some wavelength.
   ModifiedBlinnPhong(Spectrum kd, Spectrum ks, double n, bool normalized = true);
 
-  SampledSpectrum eval(const glm::vec3& wo, const glm::vec3& wi, const SampledWavelengths& lambda) const override;
-  float pdf(const glm::vec3& wo, const glm::vec3& wi, const SampledWavelengths& lambda) const override;
-  std::optional<BsdfSample> sample(const glm::vec3& wo, float u_lobe, const glm::vec2& u,
-                                   SampledWavelengths& lambda) const override;
   // "modified_blinn_phong (reciprocal, energy conserving; kd ..., ks ..., n ..., normalized)" or
   // "modified_blinn_phong (reciprocal, raw: energy not checked; ...)"
   std::string describe() const override;
 
   // A(n) above: the glossy albedo at normal incidence of (N . H)^n.
   static double normal_incidence_albedo(double n);
-
- private:
-  // The glossy lobe per unit ks and its sampling density, for wo = o, wi = i in the upper frame.
-  double glossy(const glm::dvec3& o, const glm::dvec3& i) const;
-  double glossy_pdf(const glm::dvec3& o, const glm::dvec3& i) const;
-  LobeProbabilities probabilities(const SampledSpectrum& kd, const SampledSpectrum& ks) const;
-
-  Spectrum kd_, ks_;
-  double n_;
-  bool normalized_;
-  double scale_;          // the lobe's peak value per unit ks
-  double glossy_energy_;  // the largest glossy albedo per unit ks
 };
 
 }  // namespace candela

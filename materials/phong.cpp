@@ -1,9 +1,7 @@
 #include "materials/phong.h"
 
 #include <algorithm>
-#include <glm/geometric.hpp>
 #include <numbers>
-#include <sstream>
 
 #include "materials/glossy_lobe.h"
 
@@ -11,95 +9,27 @@ namespace candela {
 namespace {
 
 constexpr const char* kModel = "phong";
-// Guard of the 1 / (N . Ψ) factor at grazing incidence.
-constexpr double kMinCos = 1e-7;
 
 }  // namespace
 
-Phong::Phong(Spectrum kd, Spectrum ks, double n, bool normalized)
-    : kd_(std::move(kd)), ks_(std::move(ks)), n_(n), normalized_(normalized) {
-  check_unit_spectrum(kModel, "kd", kd_);
-  check_unit_spectrum(kModel, "ks", ks_);
-  check_exponent(kModel, "n", n_);
-  // ∫_{H+} (R(wi) . N)^n dwi = ∫ cos^n dω = 2 pi / (n + 1): the glossy albedo
-  // seen from wo = N per unit course k_s, and the largest over wo (the lobe
-  // around R(wo) is only clipped by the horizon elsewhere).
-  const double albedo_per_course_ks = 2.0 * std::numbers::pi / (n_ + 1.0);
-  scale_ = normalized_ ? 1.0 / albedo_per_course_ks : 1.0;
-  glossy_energy_ = normalized_ ? 1.0 : albedo_per_course_ks;
-}
-
-double Phong::glossy(const glm::dvec3& o, const glm::dvec3& i) const {
+double PhongLobe::value(const glm::dvec3& o, const glm::dvec3& i) const {
   // k_s (R . Θ)^n / (N . Ψ) with Ψ = wi, Θ = wo, R the mirror of Ψ (lecture,
   // "Модель Фонга"); the 1 / (N . Ψ) guarded at grazing incidence.
-  return scale_ * cosine_power(mirror_cosine(i, o), n_) / std::max(i.z, kMinCos);
+  return scale * cosine_power(mirror_cosine(i, o), n) / std::max(i.z, kMinIncidentCosine);
 }
 
-double Phong::glossy_pdf(const glm::dvec3& o, const glm::dvec3& i) const {
-  // (n + 1) / (2 pi) cos^n(wi, R(wo)); R(Ψ) . Θ = Ψ . R(Θ).
-  return cosine_power_pdf(mirror_cosine(o, i), n_);
-}
+template class DiffuseGlossyMixture<PhongLobe>;
 
-SampledSpectrum Phong::eval(const glm::vec3& wo, const glm::vec3& wi, const SampledWavelengths& lambda) const {
-  if (!same_hemisphere(wo, wi)) return SampledSpectrum(0.0f);
-  const bool flip = wo.z < 0.0f;  // both sides reflect (bsdf.h)
-  return diffuse_plus_glossy(kd_.sample(lambda), ks_.sample(lambda),
-                             glossy(upper_frame(wo, flip), upper_frame(wi, flip)));
-}
-
-float Phong::pdf(const glm::vec3& wo, const glm::vec3& wi, const SampledWavelengths& lambda) const {
-  if (!same_hemisphere(wo, wi)) return 0.0f;
-  const bool flip = wo.z < 0.0f;
-  const glm::dvec3 o = upper_frame(wo, flip), i = upper_frame(wi, flip);
-  return mixture_pdf(probabilities(kd_.sample(lambda), ks_.sample(lambda)), i.z, glossy_pdf(o, i));
-}
-
-std::optional<BsdfSample> Phong::sample(const glm::vec3& wo, float u_lobe, const glm::vec2& u,
-                                        SampledWavelengths& lambda) const {
-  if (wo.z == 0.0f) return std::nullopt;
-  const bool flip = wo.z < 0.0f;
-  const glm::dvec3 o = upper_frame(wo, flip);
-  const SampledSpectrum kd = kd_.sample(lambda), ks = ks_.sample(lambda);
-  const LobeProbabilities q = probabilities(kd, ks);
-  glm::dvec3 i;
-  if (u_lobe < q.diffuse) {
-    i = sample_cosine_hemisphere_d(u);
-  } else if (u_lobe < q.diffuse + q.glossy) {
-    i = sample_cosine_power({-o.x, -o.y, o.z}, n_, u);  // around R(wo)
-  } else {
-    return std::nullopt;  // absorbed (q3)
-  }
-  if (!(i.z > 0.0)) return std::nullopt;  // below the surface: absorbed
-  BsdfSample s;
-  s.wi = caller_frame(i, flip);
-  // pdf and f of the float direction returned, exactly as pdf() and eval() compute them.
-  const glm::dvec3 i_returned = upper_frame(s.wi, flip);
-  if (!(i_returned.z > 0.0)) return std::nullopt;
-  s.pdf = mixture_pdf(q, i_returned.z, glossy_pdf(o, i_returned));
-  if (!(s.pdf > 0.0f)) return std::nullopt;
-  s.f = diffuse_plus_glossy(kd, ks, glossy(o, i_returned));  // the full BSDF: weight() is the mixture estimator
-  return s;
-}
-
-std::optional<BsdfSample> Phong::sample_importance(const glm::vec3& wo, float u_lobe, const glm::vec2& u,
-                                                   SampledWavelengths& lambda) const {
-  // The adjoint BSDF f*(wo, wi) = f(wi, wo) (Veach 1997, "Robust Monte Carlo methods for light transport simulation",
-  // ch. 3 and 5), sampled with sample()'s density.
-  std::optional<BsdfSample> s = sample(wo, u_lobe, u, lambda);
-  if (s) s->f = eval(s->wi, wo, lambda);
-  return s;
-}
-
-LobeProbabilities Phong::probabilities(const SampledSpectrum& kd, const SampledSpectrum& ks) const {
-  // q1 = mean kd over the path's wavelengths, q2 = mean ks times the largest glossy albedo per unit ks.
-  return lobe_probabilities(kd.average(), ks.average() * glossy_energy_);
+// The lobe's normalisation: ∫_{H+} (R(wi) . N)^n dwi = ∫ cos^n dω = 2 pi / (n + 1)
+// is the glossy albedo seen from wo = N per unit course k_s, and the largest
+// over wo (the lobe around R(wo) is only clipped by the horizon elsewhere).
+Phong::Phong(Spectrum kd, Spectrum ks, double n, bool normalized)
+    : DiffuseGlossyMixture(std::move(kd), std::move(ks), PhongLobe(n, 2.0 * std::numbers::pi / (n + 1.0), normalized)) {
+  check_cosine_power_parameters(kModel, this->kd(), this->ks(), n);
 }
 
 std::string Phong::describe() const {
-  std::ostringstream d;
-  d << "phong (original; not reciprocal, not energy conserving; kd " << kd_.describe() << ", ks " << ks_.describe()
-    << ", n " << n_ << ", " << (normalized_ ? "normalized" : "raw") << ")";
-  return d.str();
+  return describe_cosine_power_model(kModel, "original; not reciprocal, not energy conserving", kd(), ks(), lobe());
 }
 
 }  // namespace candela
