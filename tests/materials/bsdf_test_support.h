@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <glm/geometric.hpp>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -58,6 +59,18 @@ inline double gamma_q(double a, double x) {
     if (std::abs(del - 1.0) < 1e-15) break;
   }
   return std::exp(-x + a * std::log(x) - gln) * h;
+}
+
+// The random numbers of one sample() call, drawn from rng in the order every
+// check draws them: u_lobe, then u.
+struct SampleInput {
+  float u_lobe = 0.0f;
+  glm::vec2 u{0.0f};
+};
+inline SampleInput next_sample_input(TestRandom& rng) {
+  const float u_lobe = static_cast<float>(rng.uniform());
+  const glm::vec2 u(static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform()));
+  return {u_lobe, u};
 }
 
 struct SphereGrid {
@@ -125,9 +138,8 @@ inline ChiSquareResult chi_square_test(const Bsdf& bsdf, const glm::vec3& wo, co
   TestRandom rng(seed);
   for (int s = 0; s < samples; ++s) {
     SampledWavelengths l = lambda;
-    const float u_lobe = static_cast<float>(rng.uniform());
-    const glm::vec2 u(static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform()));
-    const auto bs = bsdf.sample(wo, u_lobe, u, l);
+    const SampleInput in = next_sample_input(rng);
+    const auto bs = bsdf.sample(wo, in.u_lobe, in.u, l);
     if (!bs || bs->delta || !(bs->pdf > 0.0f)) continue;
     const glm::vec3 wi = glm::normalize(bs->wi);
     const double phi = std::atan2(static_cast<double>(wi.y), static_cast<double>(wi.x));
@@ -183,19 +195,29 @@ struct AlbedoEstimate {
   double mean = 0.0, standard_error = 0.0;
 };
 
-// Directional albedo at wavelength index k: E[weight] over sample().
-inline AlbedoEstimate albedo(const Bsdf& bsdf, const glm::vec3& wo, const SampledWavelengths& lambda, int k,
-                             std::uint64_t seed, int samples = 100000) {
+// The mean of score(result) over `samples` calls of bsdf.sample() (or, with
+// importance, sample_importance()) from wo, with random numbers from seed.
+template <class Score>
+AlbedoEstimate mean_over_samples(const Bsdf& bsdf, const glm::vec3& wo, const SampledWavelengths& lambda,
+                                 std::uint64_t seed, int samples, bool importance, Score score) {
   TestRandom rng(seed);
   MeanEstimator m;
   for (int s = 0; s < samples; ++s) {
     SampledWavelengths l = lambda;
-    const float u_lobe = static_cast<float>(rng.uniform());
-    const glm::vec2 u(static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform()));
-    const auto bs = bsdf.sample(wo, u_lobe, u, l);
-    m.add(bs ? static_cast<double>(bs->weight()[k]) : 0.0);
+    const SampleInput in = next_sample_input(rng);
+    const std::optional<BsdfSample> bs =
+        importance ? bsdf.sample_importance(wo, in.u_lobe, in.u, l) : bsdf.sample(wo, in.u_lobe, in.u, l);
+    m.add(score(bs));
   }
   return {m.mean(), m.standard_error()};
+}
+
+// Directional albedo at wavelength index k: E[weight] over sample().
+inline AlbedoEstimate albedo(const Bsdf& bsdf, const glm::vec3& wo, const SampledWavelengths& lambda, int k,
+                             std::uint64_t seed, int samples = 100000) {
+  return mean_over_samples(bsdf, wo, lambda, seed, samples, false, [k](const std::optional<BsdfSample>& bs) {
+    return bs ? static_cast<double>(bs->weight()[k]) : 0.0;
+  });
 }
 
 }  // namespace candela::test

@@ -6,6 +6,7 @@
 // the fraction of sample() calls that return a direction, the consistency of
 // sample() with eval() and pdf(), reciprocity, finiteness at extreme angles,
 // and the "forward" albedo ∫ f(wo, wi) |cos wo| dwo of non-reciprocal models.
+// diffuse_glossy_test_suite.h runs them over every diffuse + glossy model.
 
 #include <gtest/gtest.h>
 
@@ -96,15 +97,8 @@ inline double chi_square_family(const std::vector<NamedBsdf>& models, const std:
 // The fraction of sample() calls that return a direction, with its standard error.
 inline AlbedoEstimate returned_fraction(const Bsdf& bsdf, const glm::vec3& wo, const SampledWavelengths& lambda,
                                         std::uint64_t seed, int samples = 200000) {
-  TestRandom rng(seed);
-  MeanEstimator m;
-  for (int s = 0; s < samples; ++s) {
-    SampledWavelengths l = lambda;
-    const float u_lobe = static_cast<float>(rng.uniform());
-    const glm::vec2 u(static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform()));
-    m.add(bsdf.sample(wo, u_lobe, u, l).has_value() ? 1.0 : 0.0);
-  }
-  return {m.mean(), m.standard_error()};
+  return mean_over_samples(bsdf, wo, lambda, seed, samples, false,
+                           [](const std::optional<BsdfSample>& bs) { return bs.has_value() ? 1.0 : 0.0; });
 }
 
 // For sampled directions: pdf equals pdf(), weight() equals eval |cos| / pdf,
@@ -123,9 +117,8 @@ inline SampleConsistency sample_consistency(const Bsdf& bsdf, const glm::vec3& w
   TestRandom rng(seed);
   for (int s = 0; s < samples; ++s) {
     SampledWavelengths l = lambda;
-    const float u_lobe = static_cast<float>(rng.uniform());
-    const glm::vec2 u(static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform()));
-    const auto bs = bsdf.sample(wo, u_lobe, u, l);
+    const SampleInput in = next_sample_input(rng);
+    const auto bs = bsdf.sample(wo, in.u_lobe, in.u, l);
     if (!bs) continue;
     ++c.returned;
     if (!same_hemisphere(wo, bs->wi)) c.same_side = false;
@@ -284,9 +277,8 @@ inline std::string finiteness_failure(const Bsdf& bsdf, const SampledWavelengths
     }
     for (int s = 0; s < 2000; ++s) {
       SampledWavelengths l = lambda;
-      const float u_lobe = static_cast<float>(rng.uniform());
-      const glm::vec2 u(static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform()));
-      const auto bs = bsdf.sample(wo, u_lobe, u, l);
+      const SampleInput in = next_sample_input(rng);
+      const auto bs = bsdf.sample(wo, in.u_lobe, in.u, l);
       if (!bs) continue;
       const SampledSpectrum w = bs->weight();
       if (!bs->f.is_finite() || bs->f.min_value() < 0.0f || !std::isfinite(bs->pdf) || !(bs->pdf > 0.0f) ||
@@ -328,16 +320,9 @@ inline double forward_albedo(const Bsdf& bsdf, const glm::vec3& wi, const Sample
 // arriving from wo, the fraction of its power that is reflected.
 inline AlbedoEstimate importance_albedo(const Bsdf& bsdf, const glm::vec3& wo, const SampledWavelengths& lambda,
                                         std::uint64_t seed, int samples = 100000) {
-  TestRandom rng(seed);
-  MeanEstimator m;
-  for (int s = 0; s < samples; ++s) {
-    SampledWavelengths l = lambda;
-    const float u_lobe = static_cast<float>(rng.uniform());
-    const glm::vec2 u(static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform()));
-    const auto bs = bsdf.sample_importance(wo, u_lobe, u, l);
-    m.add(bs ? static_cast<double>(bs->weight()[0]) : 0.0);
-  }
-  return {m.mean(), m.standard_error()};
+  return mean_over_samples(bsdf, wo, lambda, seed, samples, true, [](const std::optional<BsdfSample>& bs) {
+    return bs ? static_cast<double>(bs->weight()[0]) : 0.0;
+  });
 }
 
 // Expects construction to throw std::invalid_argument whose message contains every fragment.
