@@ -1,7 +1,7 @@
 #pragma once
-// A light at infinity (a uniform environment, a sky): radiance arrives from
-// directions, not from points, so a ray that escapes the scene "hits" every
-// infinite light at once. The path tracer adds radiance(d) of each one to an
+// A light at infinity (a uniform environment, a sky, a sun with an angular
+// diameter): radiance arrives from directions, not from points, so a ray that
+// escapes the scene "hits" every infinite light at once. The path tracer adds radiance(d) of each one to an
 // escaped ray of direction d, weighted by MIS against next-event estimation
 // with that light's selection probability times pdf_li.
 //

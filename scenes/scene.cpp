@@ -75,9 +75,13 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection se
         if (l.kind == LightDescription::Kind::spot)
           s->other_lights_.push_back(std::make_unique<SpotLight>(l.position, l.direction, l.cone_angle_deg * kRadiansPerDegree,
                                                                  l.falloff_start_deg * kRadiansPerDegree, l.spectrum));
-        else
-          s->other_lights_.push_back(std::make_unique<DirectionalLight>(
-              l.direction, l.spectrum, l.angular_diameter_deg * kRadiansPerDegree, centre, radius));
+        else {
+          auto sun = std::make_unique<DirectionalLight>(l.direction, l.spectrum,
+                                                        l.angular_diameter_deg * kRadiansPerDegree, centre, radius);
+          // A sun with an angular diameter is a disk at infinity that escaped rays see.
+          if (!sun->is_delta()) s->infinite_lights_.push_back(sun.get());
+          s->other_lights_.push_back(std::move(sun));
+        }
       } catch (const std::invalid_argument& e) {
         throw SceneError(d.file + ": " + l.key_path + ": " + e.what());
       }

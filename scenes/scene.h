@@ -30,8 +30,9 @@ class Scene {
   const ShapeBinding& binding(std::uint32_t shape_index) const { return bindings_[shape_index]; }
   const LightSampler& light_sampler() const { return sampler_; }
   const std::vector<const Light*>& lights() const { return lights_; }
-  // The lights at infinity (uniform environments, skies), in scene order; all
-  // of them are also in lights(). Every ray that escapes the scene sees each.
+  // The lights at infinity (uniform environments, skies, directional lights
+  // with an angular diameter), in scene order; all of them are also in
+  // lights(). Every ray that escapes the scene sees each.
   const std::vector<const InfiniteLight*>& infinite_lights() const { return infinite_lights_; }
   bool has_specular() const { return has_specular_; }
   bool has_dispersion() const { return has_dispersion_; }
