@@ -7,6 +7,7 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <string>
 
 #include "integrators/probe_runner.h"
 #include "scenes/scene_loader.h"
@@ -64,6 +65,23 @@ TEST(ProbeAnalytic, SunOnATiltedPlane) {
   check(run, 0, 100000.0, 0.0, 5e-3, "sun flat");
   check(run, 1, 100000.0 * std::cos(kPi / 6), 0.0, 5e-3, "sun tilted 30");
   check(run, 2, 100000.0 * std::cos(kPi / 3), 0.0, 5e-3, "sun tilted 60");
+}
+
+// 5a. A sun with an angular diameter is a light at infinity: the probe's hemisphere ray can reach it too, MIS-weighted
+//     against the light sample. The irradiance stays E_perp cos(tilt) while the whole disk is above the horizon
+//     (int_cone omega d omega = pi sin^2(alpha) axis), for the real sun (0.53 deg) and a wide 20 deg disk.
+TEST(ProbeAnalytic, DiskSunOnATiltedPlane) {
+  for (const char* diameter : {"0.53", "20"}) {
+    const auto run = measure(std::string(R"({
+      "lights": [{"type": "directional", "direction": [0, -1, 0], "spectrum": "D65", "illuminance": 100000,
+                  "angular_diameter": )") + diameter + R"(}],
+      "probes": [{"name": "flat", "type": "illuminance", "position": [0, 0, 0], "normal": [0, 1, 0]},
+                 {"name": "tilt60", "type": "illuminance", "position": [0, 0, 0], "normal": [0.8660254, 0.5, 0]}]
+    })", 4096);
+    const std::string flat = std::string("disk sun ") + diameter + " flat", tilt = std::string("disk sun ") + diameter + " tilt 60";
+    check(run, 0, 100000.0, 0.0, 5e-3, flat.c_str());
+    check(run, 1, 100000.0 * std::cos(kPi / 3), 0.0, 5e-3, tilt.c_str());
+  }
 }
 
 // 6. Goniometric: an IES table I(gamma) = I0 cos(gamma) on a 1-degree grid (0 beyond 90 degrees) gives
