@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <unistd.h>
+
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -30,7 +33,7 @@ struct MeasureOptions {
   std::optional<double> rel_error, time_s;
   std::uint64_t seed = 0;
   int threads = 0;
-  std::string json, csv, false_colour, scale = "linear";
+  std::string json, csv, false_colour, scale = "linear", convergence;
 };
 
 std::atomic<bool> g_measure_interrupted{false};
@@ -148,10 +151,34 @@ int run(const MeasureOptions& opt) {
   s.tracer.max_depth = d.render.max_depth;
   if (d.render.roulette_threshold) s.tracer.roulette_threshold = static_cast<float>(*d.render.roulette_threshold);
   s.cancel = &g_measure_interrupted;
+  // Error against run time: one CSV row per probe point and round; and a
+  // progress line with ETA on a terminal.
+  std::ostringstream convergence;
+  if (!opt.convergence.empty())
+    convergence << std::setprecision(10) << "time_s,name,point,samples,value,std_error,rel_error\n";
+  const bool tty = isatty(STDERR_FILENO);
+  s.on_round = [&](const ProbeProgress& p, const ProbeRun& so_far) {
+    double worst = 0.0;
+    for (const auto& r : so_far.probes)
+      for (std::size_t k = 0; k < r.points.size(); ++k) {
+        const auto& st = r.points[k].photopic;
+        const double rel = st.mean() != 0.0 ? st.standard_error() / std::abs(st.mean()) : 0.0;
+        worst = std::max(worst, rel);
+        if (!opt.convergence.empty())
+          convergence << p.elapsed_s << "," << r.probe->name << "," << k << "," << st.count() << "," << st.mean() << ","
+                      << st.standard_error() << "," << rel << "\n";
+      }
+    if (tty) {
+      std::fprintf(stderr, "\rmeasuring: %llu samples, worst relative error %.3g %%, %.1f s elapsed, ETA %.1f s   ",
+                   static_cast<unsigned long long>(p.samples_done), 100.0 * worst, p.elapsed_s, p.eta_s);
+      std::fflush(stderr);
+    }
+  };
   g_measure_interrupted = false;
   auto previous = std::signal(SIGINT, on_measure_interrupt);
   const ProbeRun run = run_probes(*scene, d.probes, s);
   std::signal(SIGINT, previous);
+  if (tty) std::fprintf(stderr, "\n");
 
   nlohmann::ordered_json out;
   out["probes"] = nlohmann::ordered_json::array();
@@ -169,6 +196,7 @@ int run(const MeasureOptions& opt) {
   if (opt.rel_error && !run.converged) std::cerr << "candela measure: warning: not every probe reached the requested relative error\n";
   if (!opt.json.empty()) write_text_atomically(opt.json, out.dump(2) + "\n");
   if (!opt.csv.empty()) write_text_atomically(opt.csv, csv_of(out["probes"]));
+  if (!opt.convergence.empty()) write_text_atomically(opt.convergence, convergence.str());
   if (!opt.false_colour.empty()) {
     const std::filesystem::path base(opt.false_colour);
     int grids = 0;
@@ -205,6 +233,8 @@ void add_measure_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", opt->threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
   cmd->add_option("--json", opt->json, "Write the results as JSON");
   cmd->add_option("--csv", opt->csv, "Write the results as CSV (one row per probe or grid point)");
+  cmd->add_option("--convergence", opt->convergence,
+                  "Write error against run time as CSV: every probe point's estimate and standard error after each round");
   cmd->add_option("--false-colour", opt->false_colour, "Write each illuminance grid as a false-colour PNG with a legend in lux");
   cmd->add_option("--scale", opt->scale, "False-colour scale")->check(CLI::IsMember({"linear", "log"}))->capture_default_str();
   cmd->callback([opt, &exit_code] {

@@ -65,6 +65,7 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
   // variance so far predicts, n (se / (rel |mean|))^2, at most doubling it.
   const std::uint64_t goal = settings.rel_error ? settings.max_samples : std::min(settings.samples, settings.max_samples);
   std::vector<std::uint64_t> done(points.size(), 0);
+  std::vector<double> predicted_total(points.size(), 0.0);
   std::vector<std::uint64_t> target(points.size(), std::min(goal, std::clamp<std::uint64_t>(settings.samples, 64, 1024)));
   while (true) {
     std::vector<std::size_t> work;
@@ -129,6 +130,22 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
       const double predicted = 1.05 * static_cast<double>(done[k]) * ratio * ratio;
       const double capped = std::clamp(predicted, static_cast<double>(done[k] + 64), 2.0 * static_cast<double>(done[k]));
       target[k] = std::min(goal, std::max(settings.samples, static_cast<std::uint64_t>(capped)));
+      predicted_total[k] = std::min(static_cast<double>(goal), std::max(predicted, static_cast<double>(done[k])));
+    }
+    if (settings.on_round) {
+      ProbeProgress progress;
+      progress.elapsed_s = elapsed();
+      double remaining = 0.0;
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        progress.samples_done += done[k];
+        const bool open = target[k] > done[k];
+        const double total = settings.rel_error ? predicted_total[k] : static_cast<double>(goal);
+        if (open) remaining += std::max(total, static_cast<double>(target[k])) - static_cast<double>(done[k]);
+      }
+      progress.samples_remaining = static_cast<std::uint64_t>(remaining);
+      progress.eta_s = progress.samples_done ? progress.elapsed_s * remaining / static_cast<double>(progress.samples_done) : 0.0;
+      for (std::size_t i = 0; i < probes.size(); ++i) run.probes[i].time_s = probe_time[i];
+      settings.on_round(progress, run);
     }
   }
   for (std::size_t i = 0; i < probes.size(); ++i) run.probes[i].time_s = probe_time[i];

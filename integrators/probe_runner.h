@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,16 @@
 #include "scenes/scene.h"
 
 namespace candela {
+
+struct ProbeRun;
+
+// Where a run stands after a round of samples.
+struct ProbeProgress {
+  double elapsed_s = 0.0;
+  std::uint64_t samples_done = 0;       // over every probe point
+  std::uint64_t samples_remaining = 0;  // predicted by the stopping rule (from the variance so far)
+  double eta_s = 0.0;                   // elapsed_s * remaining / done
+};
 
 struct ProbeRunSettings {
   std::uint64_t samples = 16384;        // per probe point (a minimum when rel_error is set)
@@ -31,6 +42,9 @@ struct ProbeRunSettings {
   // to 1 %, 1.81 s, 1.36 s and 1.65 s.
   PathTracerSettings tracer{.roulette_threshold = 0.1f};
   const std::atomic<bool>* cancel = nullptr;
+  // Called on the calling thread after every round, with the estimates so far
+  // (for progress lines and error-against-time logs).
+  std::function<void(const ProbeProgress&, const ProbeRun&)> on_round;
 };
 
 struct ProbePointResult {

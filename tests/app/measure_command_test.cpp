@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "support/run_command.h"
 
@@ -10,6 +14,54 @@ namespace candela {
 namespace {
 
 namespace fs = std::filesystem;
+
+// --convergence logs error against run time: a row per round with rising
+// time and samples, a standard error that falls as 1 / sqrt(samples), ending
+// at the reported estimate below the requested relative error.
+TEST(MeasureCommand, ConvergenceLogShowsErrorAgainstTime) {
+  const fs::path dir = fs::path(testing::TempDir()) / "candela_measure_convergence";
+  fs::create_directories(dir);
+  const fs::path scene = dir / "scene.json", log = dir / "conv.csv", json = dir / "out.json";
+  std::ofstream(scene) << R"({
+    "materials": {"w": {"type": "lambert", "reflectance": 0.5}},
+    "shapes": [{"type": "rectangle", "corner": [-2, 0, 2], "edge1": [4, 0, 0], "edge2": [0, 0, -4], "material": "w"}],
+    "lights": [{"type": "point", "position": [0.5, 2, 0], "spectrum": "D65", "intensity": 100}],
+    "probes": [{"name": "down", "type": "illuminance", "position": [0, 0.5, 0], "normal": [0, -1, 0]}]
+  })";
+  const auto r = test::run_candela("measure " + scene.string() + " --rel-error 0.002 --seed 4 --convergence " +
+                                   log.string() + " --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream in(log);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "time_s,name,point,samples,value,std_error,rel_error");
+  struct Row {
+    double time, samples, value, se, rel;
+  };
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    Row w{};
+    char name[64];
+    int point = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%63[^,],%d,%lf,%lf,%lf,%lf", &w.time, name, &point, &w.samples, &w.value,
+                          &w.se, &w.rel),
+              7)
+        << line;
+    rows.push_back(w);
+  }
+  ASSERT_GE(rows.size(), 3u);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_GE(rows[i].time, rows[i - 1].time);
+    EXPECT_GT(rows[i].samples, rows[i - 1].samples);
+  }
+  // se sqrt(n) estimates the per-sample standard deviation: the same at every round (within a factor 1.5).
+  const double first = rows.front().se * std::sqrt(rows.front().samples), last = rows.back().se * std::sqrt(rows.back().samples);
+  EXPECT_NEAR(last / first, 1.0, 0.5);
+  EXPECT_LE(rows.back().rel, 0.002);
+  std::ifstream jin(json);
+  const auto j = nlohmann::json::parse(jin);
+  EXPECT_NEAR(rows.back().value, j["probes"][0]["value"].get<double>(), 1e-6 * rows.back().value);
+}
 
 TEST(MeasureCommand, WritesJsonCsvAndFalseColour) {
   const fs::path dir = fs::path(testing::TempDir()) / "candela_measure";
