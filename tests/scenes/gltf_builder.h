@@ -31,7 +31,8 @@ inline std::string base64(const std::vector<unsigned char>& data) {
 
 class GltfBuilder {
  public:
-  static constexpr int kUnsignedByte = 5121, kUnsignedShort = 5123, kUnsignedInt = 5125, kFloat = 5126;
+  static constexpr int kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort = 5123, kUnsignedInt = 5125,
+                       kFloat = 5126;
 
   GltfBuilder() {
     doc["asset"] = {{"version", "2.0"}, {"generator", "candela tests"}};
@@ -43,29 +44,52 @@ class GltfBuilder {
     doc["bufferViews"] = nlohmann::json::array();
   }
 
-  // A buffer view holding the bytes (4-byte aligned); returns its index.
-  int add_view(const void* data, std::size_t bytes) {
+  // A buffer view holding the bytes (4-byte aligned), with a byteStride when
+  // byte_stride > 0; returns its index.
+  int add_view(const void* data, std::size_t bytes, std::size_t byte_stride = 0) {
     while (bin.size() % 4) bin.push_back(0);
     const std::size_t offset = bin.size();
     bin.resize(offset + bytes);
     std::memcpy(bin.data() + offset, data, bytes);
     doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}});
+    if (byte_stride > 0) doc["bufferViews"].back()["byteStride"] = byte_stride;
     return static_cast<int>(doc["bufferViews"].size() - 1);
+  }
+
+  // An accessor of count elements over buffer view `view` (none when view < 0)
+  // from byte byte_offset of it; returns its index.
+  int add_accessor(int view, int component_type, std::size_t count, const std::string& type, std::size_t byte_offset = 0,
+                   bool normalized = false) {
+    nlohmann::json a = {{"componentType", component_type}, {"count", count}, {"type", type}};
+    if (view >= 0) a["bufferView"] = view;
+    if (byte_offset > 0) a["byteOffset"] = byte_offset;
+    if (normalized) a["normalized"] = true;
+    doc["accessors"].push_back(std::move(a));
+    return static_cast<int>(doc["accessors"].size() - 1);
+  }
+
+  // Makes accessors[accessor] sparse: its elements at `indices` (of
+  // index_type) replaced by `values` (components of the accessor's type),
+  // each in a buffer view of its own.
+  template <class I, class V>
+  void make_sparse(int accessor, const std::vector<I>& indices, int index_type, const std::vector<V>& values) {
+    const int iv = add_view(indices.data(), indices.size() * sizeof(I));
+    const int vv = add_view(values.data(), values.size() * sizeof(V));
+    doc["accessors"][static_cast<std::size_t>(accessor)]["sparse"] = {
+        {"count", indices.size()},
+        {"indices", {{"bufferView", iv}, {"componentType", index_type}}},
+        {"values", {{"bufferView", vv}}}};
   }
 
   // A float accessor of "VEC3", "VEC2" or "SCALAR" elements; returns its index.
   int add_floats(const std::vector<float>& v, const std::string& type) {
     const std::size_t n = type == "VEC3" ? 3 : type == "VEC2" ? 2 : 1;
-    const int view = add_view(v.data(), v.size() * sizeof(float));
-    doc["accessors"].push_back({{"bufferView", view}, {"componentType", kFloat}, {"count", v.size() / n}, {"type", type}});
-    return static_cast<int>(doc["accessors"].size() - 1);
+    return add_accessor(add_view(v.data(), v.size() * sizeof(float)), kFloat, v.size() / n, type);
   }
 
   template <class T>
   int add_indices(const std::vector<T>& v, int component_type) {
-    const int view = add_view(v.data(), v.size() * sizeof(T));
-    doc["accessors"].push_back({{"bufferView", view}, {"componentType", component_type}, {"count", v.size()}, {"type", "SCALAR"}});
-    return static_cast<int>(doc["accessors"].size() - 1);
+    return add_accessor(add_view(v.data(), v.size() * sizeof(T)), component_type, v.size(), "SCALAR");
   }
 
   // A mesh of one primitive; returns the mesh index.

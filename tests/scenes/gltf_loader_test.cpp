@@ -5,13 +5,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "imaging/scratch_directory.h"
 #include "materials/lambert.h"
 #include "materials/mirror.h"
 #include "photometry/photometry.h"
 #include "scenes/scene.h"
-#include "scenes/scene_error.h"
-#include "scenes/scene_loader.h"
+#include "scenes/scene_file_test_support.h"
 #include "scenes/test_model.h"
 #include "spectral/rgb_color_space.h"
 #include "spectral/rgb_to_spectrum.h"
@@ -19,36 +17,17 @@
 namespace candela {
 namespace {
 
+using test::contains;
+using test::error_of;
 using test::GltfBuilder;
+using test::load;
+using test::scene_with;
 using test::ScratchDirectory;
-
-std::string scene_with(const std::string& shape_json) { return R"({"shapes": [)" + shape_json + "]}"; }
-
-SceneDescription load(const ScratchDirectory& dir, const std::string& scene_json) {
-  const auto path = dir / "scene.json";
-  GltfBuilder::write(path, scene_json);
-  return load_scene_file(path.string());
-}
-
-std::string error_of(const ScratchDirectory& dir, const std::string& scene_json) {
-  try {
-    load(dir, scene_json);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 void expect_near(const glm::vec3& a, const glm::vec3& b, float tolerance = 1e-6f) {
   EXPECT_NEAR(a.x, b.x, tolerance);
   EXPECT_NEAR(a.y, b.y, tolerance);
   EXPECT_NEAR(a.z, b.z, tolerance);
-}
-
-bool contains(const std::vector<std::string>& warnings, const std::string& text) {
-  for (const auto& w : warnings)
-    if (w.find(text) != std::string::npos) return true;
-  return false;
 }
 
 // The reflectance the BSDF applies at one wavelength set, from a sample (mirror) or eval (Lambert).
@@ -132,9 +111,9 @@ TEST(GltfLoader, GlbWithPlacementUint32IndicesSpotAndDirectionalLightsAndWarning
   const int pos = g.add_floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
   const int nor = g.add_floats({0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3");
   const int idx = g.add_indices(std::vector<std::uint32_t>{0, 1, 2}, GltfBuilder::kUnsignedInt);
-  const int strip = g.add_indices(std::vector<std::uint32_t>{0, 1, 2}, GltfBuilder::kUnsignedInt);
+  const int line = g.add_indices(std::vector<std::uint32_t>{0, 1}, GltfBuilder::kUnsignedInt);
   g.add_mesh({{"attributes", {{"POSITION", pos}, {"NORMAL", nor}}}, {"indices", idx}});  // no material: the default
-  g.doc["meshes"][0]["primitives"].push_back({{"attributes", {{"POSITION", pos}}}, {"indices", strip}, {"mode", 5}});
+  g.doc["meshes"][0]["primitives"].push_back({{"attributes", {{"POSITION", pos}}}, {"indices", line}, {"mode", 1}});
   g.add_node({{"mesh", 0}, {"scale", {-1.0, 1.0, 1.0}}}, true);  // mirrored: winding must flip
   const double s = std::sqrt(0.5);
   // Rotated -90 deg about X: the node's -Z points down (-Y).
@@ -161,7 +140,7 @@ TEST(GltfLoader, GlbWithPlacementUint32IndicesSpotAndDirectionalLightsAndWarning
   const SceneDescription d = load(dir, scene_with(R"({"type": "gltf", "file": "assets/thing.glb",
       "transform": {"translate": [10, 0, 0], "scale": 2}})"));
 
-  ASSERT_EQ(d.shapes.size(), 2u);  // the strip is skipped
+  ASSERT_EQ(d.shapes.size(), 2u);  // the lines are skipped
   const auto& tri = std::get<TriangleMesh>(d.shapes[0].geometry);
   expect_near(tri.positions[1], {8.0f, 0.0f, 0.0f});  // x mirrored, scaled 2, moved 10
   expect_near(tri.positions[2], {10.0f, 2.0f, 0.0f});
@@ -172,7 +151,7 @@ TEST(GltfLoader, GlbWithPlacementUint32IndicesSpotAndDirectionalLightsAndWarning
   EXPECT_EQ(d.shapes[0].material, "gltf:assets/thing.glb:default");
   expect_reflectance(*d.materials.at("gltf:assets/thing.glb:default"), {1.0, 1.0, 1.0});
   EXPECT_EQ(d.shapes[1].material, "gltf:assets/thing.glb:0");  // unnamed: by index
-  EXPECT_TRUE(contains(d.warnings, "TRIANGLE_STRIP")) << d.warnings.size();
+  EXPECT_TRUE(contains(d.warnings, "meshes[0].primitives[1]: skipped: primitive mode LINES")) << d.warnings.size();
   EXPECT_TRUE(contains(d.warnings, "textures are ignored (baseColorTexture)"));
   EXPECT_TRUE(contains(d.warnings, "range"));
 
