@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
@@ -22,6 +21,8 @@
 #include "materials/lambert.h"
 #include "materials/mirror.h"
 #include "photometry/photometry.h"
+#include "scenes/gltf_accessor.h"
+#include "scenes/gltf_topology.h"
 #include "scenes/scene_error.h"
 #include "scenes/transform.h"
 #include "spectral/rgb_color_space.h"
@@ -190,90 +191,16 @@ class Importer {
   }
 
   // --- accessors --------------------------------------------------------
-  // The accessor's elements as doubles (count * components), checking every
-  // index and byte range against the file.
-  std::vector<double> read_accessor(int index, int expected_type, const std::string& where, std::size_t& count) const {
-    if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size())
-      fail(where, "accessor " + std::to_string(index) + " is out of range (the file has " +
-                      std::to_string(model_.accessors.size()) + " accessors)");
-    const std::string aw = where + " (" + at("accessors", static_cast<std::size_t>(index)) + ")";
-    const tinygltf::Accessor& a = model_.accessors[static_cast<std::size_t>(index)];
-    if (a.type != expected_type) {
-      const char* names[] = {"SCALAR", "VEC2", "VEC3", "VEC4"};
-      const int n = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(expected_type));
-      fail(aw, std::string("expected an accessor of type ") + (n >= 1 && n <= 4 ? names[n - 1] : "?"));
-    }
-    if (a.sparse.isSparse) fail(aw, "sparse accessors are not supported");
-    const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
-    const int component_size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
-    if (components <= 0 || component_size <= 0 || a.componentType == TINYGLTF_COMPONENT_TYPE_DOUBLE)
-      fail(aw, "unknown component type " + std::to_string(a.componentType));
-    count = a.count;
-    const std::size_t n = static_cast<std::size_t>(components);
-    if (count > (std::size_t(1) << 31)) fail(aw, "count " + std::to_string(count) + " is too large");
-    std::vector<double> out(count * n, 0.0);
-    if (a.bufferView < 0) return out;  // no buffer view: all zeros (glTF 2.0, 3.6.2.1)
-    if (static_cast<std::size_t>(a.bufferView) >= model_.bufferViews.size())
-      fail(aw, "bufferView " + std::to_string(a.bufferView) + " is out of range (the file has " +
-                   std::to_string(model_.bufferViews.size()) + ")");
-    const tinygltf::BufferView& view = model_.bufferViews[static_cast<std::size_t>(a.bufferView)];
-    const std::string vw = at("bufferViews", static_cast<std::size_t>(a.bufferView));
-    if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model_.buffers.size())
-      fail(vw, "buffer " + std::to_string(view.buffer) + " is out of range");
-    const tinygltf::Buffer& buffer = model_.buffers[static_cast<std::size_t>(view.buffer)];
-    if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
-      fail(vw, "bytes " + std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
-                   " lie beyond its buffer (" + std::to_string(buffer.data.size()) + " bytes)");
-    const int stride_int = a.ByteStride(view);
-    if (stride_int <= 0) fail(aw, "invalid byteStride " + std::to_string(view.byteStride) + " of " + vw);
-    const std::size_t stride = static_cast<std::size_t>(stride_int);
-    const std::size_t element = n * static_cast<std::size_t>(component_size);
-    if (count == 0) return out;
-    const std::size_t end = a.byteOffset + stride * (count - 1) + element;
-    if (end > view.byteLength)
-      fail(aw, std::to_string(count) + " elements from byte " + std::to_string(a.byteOffset) + " need " +
-                   std::to_string(end) + " bytes, beyond the " + std::to_string(view.byteLength) + " of " + vw);
-    const unsigned char* base = buffer.data.data() + view.byteOffset + a.byteOffset;
-    for (std::size_t e = 0; e < count; ++e)
-      for (std::size_t c = 0; c < n; ++c)
-        out[e * n + c] = component(base + e * stride + c * static_cast<std::size_t>(component_size), a.componentType,
-                                   a.normalized);
-    return out;
+  static std::string accessor_where(const std::string& where, int index) {
+    return where + " (" + at("accessors", static_cast<std::size_t>(std::max(index, 0))) + ")";
   }
 
-  template <class T>
-  static T load_as(const unsigned char* p) {
-    T v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  }
-
-  // One component, normalised integers mapped as glTF 2.0 section 3.11 defines.
-  static double component(const unsigned char* p, int type, bool normalized) {
-    switch (type) {
-      case TINYGLTF_COMPONENT_TYPE_FLOAT: return load_as<float>(p);
-      case TINYGLTF_COMPONENT_TYPE_BYTE: {
-        const double v = load_as<std::int8_t>(p);
-        return normalized ? std::max(v / 127.0, -1.0) : v;
-      }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
-        const double v = load_as<std::uint8_t>(p);
-        return normalized ? v / 255.0 : v;
-      }
-      case TINYGLTF_COMPONENT_TYPE_SHORT: {
-        const double v = load_as<std::int16_t>(p);
-        return normalized ? std::max(v / 32767.0, -1.0) : v;
-      }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-        const double v = load_as<std::uint16_t>(p);
-        return normalized ? v / 65535.0 : v;
-      }
-      case TINYGLTF_COMPONENT_TYPE_INT: return load_as<std::int32_t>(p);
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-        const double v = load_as<std::uint32_t>(p);
-        return normalized ? v / 4294967295.0 : v;
-      }
-      default: return 0.0;
+  // accessors[index] as doubles (scenes/gltf_accessor.h); where: what uses it.
+  GltfAccessorValues read_accessor(int index, int expected_type, GltfAccessorUse use, const std::string& where) const {
+    try {
+      return read_gltf_accessor(model_, index, expected_type, use);
+    } catch (const GltfAccessorError& e) {
+      fail(e.where().empty() ? where : where + " (" + e.where() + ")", e.what());
     }
   }
 
@@ -290,11 +217,11 @@ class Importer {
 
   void add_primitive(const tinygltf::Primitive& prim, const glm::dmat4& world, const std::string& where,
                      const std::string& node_where) {
-    if (prim.mode != TINYGLTF_MODE_TRIANGLES) {
-      static const char* modes[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP", "TRIANGLES", "TRIANGLE_STRIP",
-                                    "TRIANGLE_FAN"};
-      const std::string mode = prim.mode >= 0 && prim.mode <= 6 ? modes[prim.mode] : std::to_string(prim.mode);
-      warn(where, "skipped: primitive mode " + mode + " (only TRIANGLES is imported)");
+    if (prim.mode < 0 || prim.mode > 6)
+      fail(where + ".mode", "expected a primitive mode from 0 (POINTS) to 6 (TRIANGLE_FAN), got " + std::to_string(prim.mode));
+    if (!is_gltf_triangle_mode(prim.mode)) {
+      warn(where, "skipped: primitive mode " + gltf_mode_name(prim.mode) +
+                      " (only TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN are imported)");
       return;
     }
     if (!prim.targets.empty()) warn(where, "morph targets are ignored");
@@ -304,58 +231,64 @@ class Importer {
       return;
     }
     TriangleMesh mesh;
-    std::size_t n_vertices = 0;
-    const auto positions = read_accessor(pos->second, TINYGLTF_TYPE_VEC3, where + ".attributes.POSITION", n_vertices);
+    const auto positions =
+        read_accessor(pos->second, TINYGLTF_TYPE_VEC3, GltfAccessorUse::vertex_attribute, where + ".attributes.POSITION");
+    const std::size_t n_vertices = positions.count;
+    const auto& p = positions.values;
     mesh.positions.reserve(n_vertices);
     for (std::size_t v = 0; v < n_vertices; ++v)
-      mesh.positions.emplace_back(transform_point(world, {positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]}));
-    if (const auto nor = prim.attributes.find("NORMAL"); nor != prim.attributes.end()) {
-      std::size_t count = 0;
-      const auto normals = read_accessor(nor->second, TINYGLTF_TYPE_VEC3, where + ".attributes.NORMAL", count);
-      if (count != n_vertices)
-        fail(where + ".attributes.NORMAL", "expected " + std::to_string(n_vertices) + " normals (one per position), got " +
-                                               std::to_string(count));
+      mesh.positions.emplace_back(transform_point(world, {p[3 * v], p[3 * v + 1], p[3 * v + 2]}));
+    const auto per_vertex = [&](const char* attribute, int type, const char* what) {
+      const std::string aw = where + ".attributes." + attribute;
+      const int index = prim.attributes.at(attribute);
+      auto values = read_accessor(index, type, GltfAccessorUse::vertex_attribute, aw);
+      if (values.count != n_vertices)
+        fail(accessor_where(aw, index), "expected " + std::to_string(n_vertices) + " " + what + " (one per position), got " +
+                                            std::to_string(values.count));
+      return std::move(values.values);
+    };
+    if (prim.attributes.count("NORMAL")) {
+      const auto normals = per_vertex("NORMAL", TINYGLTF_TYPE_VEC3, "normals");
       const glm::dmat3 nm = normal_matrix(world);
-      mesh.normals.reserve(count);
-      for (std::size_t v = 0; v < count; ++v) {
+      mesh.normals.reserve(n_vertices);
+      for (std::size_t v = 0; v < n_vertices; ++v) {
         const glm::dvec3 nw = nm * glm::dvec3(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]);
         const double len = glm::length(nw);
         mesh.normals.emplace_back(len > 0.0 && std::isfinite(len) ? glm::vec3(nw / len) : glm::vec3(0.0f));
       }
     }
-    if (const auto uv = prim.attributes.find("TEXCOORD_0"); uv != prim.attributes.end()) {
-      std::size_t count = 0;
-      const auto uvs = read_accessor(uv->second, TINYGLTF_TYPE_VEC2, where + ".attributes.TEXCOORD_0", count);
-      if (count != n_vertices)
-        fail(where + ".attributes.TEXCOORD_0", "expected " + std::to_string(n_vertices) +
-                                                   " texture coordinates (one per position), got " + std::to_string(count));
-      mesh.uvs.reserve(count);
-      for (std::size_t v = 0; v < count; ++v)
+    if (prim.attributes.count("TEXCOORD_0")) {
+      const auto uvs = per_vertex("TEXCOORD_0", TINYGLTF_TYPE_VEC2, "texture coordinates");
+      mesh.uvs.reserve(n_vertices);
+      for (std::size_t v = 0; v < n_vertices; ++v)
         mesh.uvs.emplace_back(static_cast<float>(uvs[2 * v]), static_cast<float>(uvs[2 * v + 1]));
     }
+    // The vertices in drawing order, then the triangles the mode makes of them.
+    std::vector<std::uint32_t> vertices;
+    const std::string iw = prim.indices >= 0 ? accessor_where(where + ".indices", prim.indices) : where;
     if (prim.indices >= 0) {
-      std::size_t count = 0;
-      const std::string iw = where + ".indices";
-      if (static_cast<std::size_t>(prim.indices) < model_.accessors.size()) {
-        const int ct = model_.accessors[static_cast<std::size_t>(prim.indices)].componentType;
-        if (ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-            ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-          fail(iw, "expected indices of an unsigned integer component type, got component type " + std::to_string(ct));
-      }
-      const auto indices = read_accessor(prim.indices, TINYGLTF_TYPE_SCALAR, iw, count);
-      mesh.indices.reserve(count);
-      for (std::size_t k = 0; k < count; ++k) {
-        if (!(indices[k] < static_cast<double>(n_vertices)))
-          fail(iw, "index " + std::to_string(static_cast<std::uint64_t>(indices[k])) + " (element " +
+      const auto indices = read_accessor(prim.indices, TINYGLTF_TYPE_SCALAR, GltfAccessorUse::indices, where + ".indices");
+      vertices.reserve(indices.count);
+      for (std::size_t k = 0; k < indices.count; ++k) {
+        if (!(indices.values[k] < static_cast<double>(n_vertices)))
+          fail(iw, "index " + std::to_string(static_cast<std::uint64_t>(indices.values[k])) + " (element " +
                        std::to_string(k) + ") is not below the vertex count " + std::to_string(n_vertices));
-        mesh.indices.push_back(static_cast<std::uint32_t>(indices[k]));
+        vertices.push_back(static_cast<std::uint32_t>(indices.values[k]));
       }
     } else {
-      for (std::size_t v = 0; v < n_vertices; ++v) mesh.indices.push_back(static_cast<std::uint32_t>(v));
+      vertices.resize(n_vertices);
+      for (std::size_t v = 0; v < n_vertices; ++v) vertices[v] = static_cast<std::uint32_t>(v);
     }
-    if (mesh.indices.size() % 3 != 0)
-      fail(prim.indices >= 0 ? where + ".indices" : where,
-           "expected a multiple of 3 vertices for TRIANGLES, got " + std::to_string(mesh.indices.size()));
+    GltfTriangles triangles;
+    try {
+      triangles = assemble_gltf_triangles(prim.mode, vertices);
+    } catch (const std::invalid_argument& e) {
+      fail(iw, e.what());
+    }
+    if (triangles.dropped > 0)
+      warn(where, std::to_string(triangles.dropped) + " " + gltf_mode_name(prim.mode) +
+                      " triangles that repeat a vertex (as strips are joined) are left out");
+    mesh.indices = std::move(triangles.indices);
     if (mesh.indices.empty()) {
       warn(where, "skipped: it has no triangles");
       return;

@@ -4,10 +4,13 @@
 //
 //  * the default scene's node hierarchy (TRS or matrix transforms), placed by
 //    the scene file's transform after the file's own node transforms;
-//  * every triangle primitive (mode TRIANGLES) as one TriangleMesh shape:
-//    POSITION, NORMAL, TEXCOORD_0 and indices of any component type,
-//    normalised integer attributes included (KHR_mesh_quantization); other
-//    modes, skins, morph targets and cameras are skipped with a warning;
+//  * every triangle primitive (modes TRIANGLES, TRIANGLE_STRIP and
+//    TRIANGLE_FAN, scenes/gltf_topology.h) as one TriangleMesh shape:
+//    POSITION, NORMAL, TEXCOORD_0 and indices of any unsigned component type,
+//    read through scenes/gltf_accessor.h: interleaved (byteStride), normalised
+//    integer attributes (KHR_mesh_quantization) and sparse accessors included.
+//    Points and lines (modes 0-3), skins, morph targets and cameras are
+//    skipped with a warning;
 //  * materials, pbrMetallicRoughness with its factors only (textures are
 //    ignored with a warning). baseColorFactor (linear Rec.709) is upsampled
 //    with rgb_reflectance_spectrum to a Lambert when metallicFactor < 0.5, to a
@@ -34,7 +37,9 @@
 //
 // Every error is a SceneError naming the scene file, the key path of the
 // shape's "file" (e.g. shapes[2].file), the glTF file and the offending part
-// of it (e.g. meshes[0].primitives[1].indices).
+// of it (e.g. meshes[0].primitives[1].indices (accessors[4].sparse.indices)):
+// out-of-range indices, accessors overrunning their buffer views, malformed
+// sparse data, vertex counts that do not fit the primitive mode.
 
 #include <glm/mat4x4.hpp>
 #include <string>
