@@ -185,6 +185,8 @@ int run(const MeasureOptions& opt) {
   for (const auto& r : run.probes) out["probes"].push_back(probe_json(r));
   out["run"] = {{"integrator", "path tracer (next-event estimation to every light + MIS hemisphere sampling)"},
                 {"seed", opt.seed},
+                {"max_depth", s.tracer.max_depth},
+                {"roulette_threshold", s.tracer.roulette_threshold},
                 {"total_time_s", run.total_time_s},
                 {"stopped_early", run.stopped_early},
                 {"converged", run.converged},
