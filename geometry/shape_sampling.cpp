@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "geometry/frame.h"
+#include "geometry/octant_sincos.h"
 #include "geometry/surface_point.h"
 
 namespace candela {
@@ -63,16 +64,19 @@ glm::vec2 sample_concentric_disk(glm::vec2 u) {
   const float a = 2.0f * u.x - 1.0f;
   const float b = 2.0f * u.y - 1.0f;
   if (a == 0.0f && b == 0.0f) return {0.0f, 0.0f};
+  // Shirley & Chiu map the square of half-side r (the larger of |a|, |b|) to
+  // the circle of radius r, at the angle phi = pi/4 (b/a) when |a| > |b|,
+  // else phi = pi/2 - pi/4 (a/b). With theta = pi/4 times the smaller
+  // coordinate over the larger (in [-pi/4, pi/4]), the point is
+  // r (cos theta, sin theta), respectively r (sin theta, cos theta): one
+  // octant sine and cosine (octant_sincos.h) and no branch on the data.
   constexpr float kQuarterPi = std::numbers::pi_v<float> / 4.0f;
-  float r, phi;
-  if (std::abs(a) > std::abs(b)) {
-    r = a;
-    phi = kQuarterPi * (b / a);
-  } else {
-    r = b;
-    phi = 2.0f * kQuarterPi - kQuarterPi * (a / b);
-  }
-  return {r * std::cos(phi), r * std::sin(phi)};
+  const bool x_major = std::abs(a) > std::abs(b);
+  const float r = x_major ? a : b;
+  const float theta = kQuarterPi * ((x_major ? b : a) / r);
+  const SinCos sc = octant_sincos(theta);
+  const float c = r * sc.cos, s = r * sc.sin;
+  return {x_major ? c : s, x_major ? s : c};
 }
 
 glm::vec3 sample_uniform_triangle(glm::vec2 u) {
