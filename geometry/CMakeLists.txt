@@ -4,6 +4,7 @@ candela_library(geometry
     frame.cpp
     geometry_scene.cpp
     mesh_area_distribution.cpp
+    prepared_rectangle.cpp
     ray_offset.cpp
     rectangle.cpp
     shape.cpp

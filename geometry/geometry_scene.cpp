@@ -13,6 +13,7 @@
 
 #include "geometry/float_rounding.h"
 #include "geometry/mesh_area_distribution.h"
+#include "geometry/prepared_rectangle.h"
 #include "geometry/shape_intersection.h"
 
 namespace candela {
@@ -151,7 +152,16 @@ struct Entry {
   std::vector<std::uint32_t> source_triangle;  // meshes: input index of each kept triangle
   MeshAreaDistribution distribution;           // meshes: built at commit
   double area = 0.0;
+  // What every hit (and light sample) on the shape shares, built at commit:
+  PreparedRectangle rectangle;                 // rectangles
 };
+
+Entry entry_of(Shape shape, std::vector<std::uint32_t> source_triangle = {}) {
+  Entry e;
+  e.shape = std::move(shape);
+  e.source_triangle = std::move(source_triangle);
+  return e;
+}
 
 }  // namespace
 
@@ -213,6 +223,7 @@ GeometryHandle GeometryScene::Impl::make_geometry(Entry& e) {
                                   r->corner + r->edge2};
     std::memcpy(v, corners, sizeof(corners));
     for (unsigned k = 0; k < 4; ++k) q[k] = k;
+    e.rectangle = prepare_rectangle(*r);
     return g;
   }
   if (auto* m = std::get_if<TriangleMesh>(&e.shape)) {
@@ -264,17 +275,17 @@ GeometryScene& GeometryScene::operator=(GeometryScene&&) noexcept = default;
 
 std::uint32_t GeometryScene::add_rectangle(const Rectangle& rectangle) {
   rectangle.validate();
-  return impl_->add(Entry{rectangle, {}, {}, 0.0});
+  return impl_->add(entry_of(rectangle));
 }
 
 std::uint32_t GeometryScene::add_disk(const Disk& disk) {
   disk.validate();
-  return impl_->add(Entry{disk, {}, {}, 0.0});
+  return impl_->add(entry_of(disk));
 }
 
 std::uint32_t GeometryScene::add_sphere(const Sphere& sphere) {
   sphere.validate();
-  return impl_->add(Entry{sphere, {}, {}, 0.0});
+  return impl_->add(entry_of(sphere));
 }
 
 std::uint32_t GeometryScene::add_mesh(TriangleMesh mesh) {
@@ -288,7 +299,7 @@ std::uint32_t GeometryScene::add_mesh(TriangleMesh mesh) {
                                 " triangles are degenerate (zero area)");
   }
   const std::uint32_t index =
-      impl_->add(Entry{std::move(cleaned.mesh), std::move(cleaned.source_triangle), {}, 0.0});
+      impl_->add(entry_of(std::move(cleaned.mesh), std::move(cleaned.source_triangle)));
   for (const std::string& w : cleaned.warnings) {
     impl_->warnings.push_back("shape " + std::to_string(index) + " (triangle mesh): " + w);
   }
@@ -340,8 +351,8 @@ std::optional<SurfaceHit> GeometryScene::intersect(const Ray& ray) const {
   const Entry& e = s.entries[rh.hit.geomID];
   const float t = rh.ray.tfar;
   SurfaceHit hit;
-  if (const auto* r = std::get_if<Rectangle>(&e.shape)) {
-    hit = rectangle_hit(*r, t, rh.hit.u, rh.hit.v);
+  if (std::holds_alternative<Rectangle>(e.shape)) {
+    hit = rectangle_hit(e.rectangle, t, rh.hit.u, rh.hit.v);
   } else if (const auto* m = std::get_if<TriangleMesh>(&e.shape)) {
     hit = triangle_hit(*m, rh.hit.primID, t, rh.hit.u, rh.hit.v);
     hit.primitive_index = e.source_triangle[rh.hit.primID];
@@ -398,6 +409,8 @@ std::optional<ShapeSample> GeometryScene::sample_shape(std::uint32_t shape_index
           std::optional<ShapeSample> s = sample_solid_angle(shape, e.distribution, ref, u);
           if (s) s->primitive_index = e.source_triangle[s->primitive_index];
           return s;
+        } else if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, Rectangle>) {
+          return sample_solid_angle(e.rectangle, ref, u);
         } else {
           return sample_solid_angle(shape, ref, u);
         }
@@ -414,6 +427,8 @@ AreaSample GeometryScene::sample_shape_area(std::uint32_t shape_index, glm::vec2
           AreaSample s = sample_area(shape, e.distribution, u);
           s.primitive_index = e.source_triangle[s.primitive_index];
           return s;
+        } else if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, Rectangle>) {
+          return sample_area(e.rectangle, u);
         } else {
           return sample_area(shape, u);
         }
@@ -429,6 +444,8 @@ float GeometryScene::shape_pdf(std::uint32_t shape_index, const glm::vec3& ref,
       [&](const auto& shape) -> float {
         if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, TriangleMesh>) {
           return pdf_solid_angle(shape, e.distribution, ref, point, normal);
+        } else if constexpr (std::is_same_v<std::decay_t<decltype(shape)>, Rectangle>) {
+          return pdf_solid_angle(e.rectangle, ref, point, normal);
         } else {
           return pdf_solid_angle(shape, ref, point, normal);
         }

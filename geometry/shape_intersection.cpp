@@ -138,14 +138,26 @@ SurfaceHit disk_hit(const Disk& disk, const Ray& ray, float t) {
   return hit_from_point(point, t, uv, frame.tangent);
 }
 
-SurfaceHit rectangle_hit(const Rectangle& rectangle, float t, float u, float v) {
+SurfaceHit rectangle_hit(const PreparedRectangle& rectangle, float t, float u, float v) {
   // Embree's (u, v) can leave [0, 1] by a rounding error for rays through an
   // edge; the point reported must lie on the rectangle, or a ray spawned
   // from a box corner could start just outside the neighbouring face.
   u = std::clamp(u, 0.0f, 1.0f);
   v = std::clamp(v, 0.0f, 1.0f);
   const SurfacePoint point = rectangle_point(rectangle, u, v);
-  return hit_from_point(point, t, glm::vec2(u, v), rectangle.edge1);
+  SurfaceHit hit;
+  hit.t = t;
+  hit.position = point.position;
+  hit.geometric_normal = point.normal;
+  hit.shading_normal = point.normal;
+  hit.tangent = rectangle.tangent;
+  hit.uv = glm::vec2(u, v);
+  hit.position_error = point.position_error;
+  return hit;
+}
+
+SurfaceHit rectangle_hit(const Rectangle& rectangle, float t, float u, float v) {
+  return rectangle_hit(prepare_rectangle(rectangle), t, u, v);
 }
 
 SurfaceHit triangle_hit(const TriangleMesh& mesh, std::size_t triangle, float t, float b1,

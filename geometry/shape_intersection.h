@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "geometry/disk.h"
+#include "geometry/prepared_rectangle.h"
 #include "geometry/ray.h"
 #include "geometry/rectangle.h"
 #include "geometry/sphere.h"
@@ -46,5 +47,8 @@ SurfaceHit disk_hit(const Disk& disk, const Ray& ray, float t);
 SurfaceHit rectangle_hit(const Rectangle& rectangle, float t, float u, float v);
 SurfaceHit triangle_hit(const TriangleMesh& mesh, std::size_t triangle, float t, float b1,
                         float b2);
+// The same from the quantities prepared once per shape (GeometryScene's
+// path): identical results, without recomputing the normal, area and frame.
+SurfaceHit rectangle_hit(const PreparedRectangle& rectangle, float t, float u, float v);
 
 }  // namespace candela

@@ -104,8 +104,12 @@ float area_to_solid_angle_pdf(float pdf_area, const glm::vec3& ref, const glm::v
   return std::isfinite(pdf) ? static_cast<float>(pdf) : 0.0f;
 }
 
+AreaSample sample_area(const PreparedRectangle& rectangle, glm::vec2 u) {
+  return area_sample(rectangle_point(rectangle, u.x, u.y), rectangle.pdf_area);  // float -> double -> float: exact
+}
+
 AreaSample sample_area(const Rectangle& rectangle, glm::vec2 u) {
-  return area_sample(rectangle_point(rectangle, u.x, u.y), 1.0 / rectangle.area());
+  return sample_area(prepare_rectangle(rectangle), u);
 }
 
 AreaSample sample_area(const Disk& disk, glm::vec2 u) {
@@ -137,9 +141,14 @@ AreaSample sample_area(const TriangleMesh& mesh, const MeshAreaDistribution& dis
   return s;
 }
 
-std::optional<ShapeSample> sample_solid_angle(const Rectangle& rectangle, const glm::vec3& ref,
+std::optional<ShapeSample> sample_solid_angle(const PreparedRectangle& rectangle, const glm::vec3& ref,
                                               glm::vec2 u) {
   return to_solid_angle(sample_area(rectangle, u), ref);
+}
+
+std::optional<ShapeSample> sample_solid_angle(const Rectangle& rectangle, const glm::vec3& ref,
+                                              glm::vec2 u) {
+  return sample_solid_angle(prepare_rectangle(rectangle), ref, u);
 }
 
 std::optional<ShapeSample> sample_solid_angle(const Disk& disk, const glm::vec3& ref, glm::vec2 u) {
@@ -187,9 +196,14 @@ std::optional<ShapeSample> sample_solid_angle(const Sphere& sphere, const glm::v
   return s;
 }
 
+float pdf_solid_angle(const PreparedRectangle& rectangle, const glm::vec3& ref, const glm::vec3& point,
+                      const glm::vec3& normal) {
+  return area_to_solid_angle_pdf(rectangle.pdf_area, ref, point, normal);
+}
+
 float pdf_solid_angle(const Rectangle& rectangle, const glm::vec3& ref, const glm::vec3& point,
                       const glm::vec3& normal) {
-  return area_to_solid_angle_pdf(static_cast<float>(1.0 / rectangle.area()), ref, point, normal);
+  return pdf_solid_angle(prepare_rectangle(rectangle), ref, point, normal);
 }
 
 float pdf_solid_angle(const Disk& disk, const glm::vec3& ref, const glm::vec3& point,

@@ -14,6 +14,10 @@
 //    solid-angle sampler has for the point (the first hit of the ray from ref),
 //    for multiple importance sampling.
 //
+// Rectangles also come prepared (prepared_rectangle.h: normal, area and
+// vertex magnitudes computed once), which is what GeometryScene uses; the
+// results are the same as from the plain Rectangle.
+//
 // Samplers return nullopt when the density would be infinite (reference point
 // on the sample, or seeing it edge-on); pdf functions then return 0.
 
@@ -26,6 +30,7 @@
 
 #include "geometry/disk.h"
 #include "geometry/mesh_area_distribution.h"
+#include "geometry/prepared_rectangle.h"
 #include "geometry/rectangle.h"
 #include "geometry/sphere.h"
 #include "geometry/triangle_mesh.h"
@@ -59,6 +64,7 @@ float area_to_solid_angle_pdf(float pdf_area, const glm::vec3& ref, const glm::v
                               const glm::vec3& n);
 
 AreaSample sample_area(const Rectangle& rectangle, glm::vec2 u);
+AreaSample sample_area(const PreparedRectangle& rectangle, glm::vec2 u);
 AreaSample sample_area(const Disk& disk, glm::vec2 u);
 AreaSample sample_area(const Sphere& sphere, glm::vec2 u);
 // One triangle of a mesh (pdf 1 / that triangle's area).
@@ -69,6 +75,8 @@ AreaSample sample_area(const TriangleMesh& mesh, const MeshAreaDistribution& dis
 
 std::optional<ShapeSample> sample_solid_angle(const Rectangle& rectangle, const glm::vec3& ref,
                                               glm::vec2 u);
+std::optional<ShapeSample> sample_solid_angle(const PreparedRectangle& rectangle, const glm::vec3& ref,
+                                              glm::vec2 u);
 std::optional<ShapeSample> sample_solid_angle(const Disk& disk, const glm::vec3& ref, glm::vec2 u);
 std::optional<ShapeSample> sample_solid_angle(const Sphere& sphere, const glm::vec3& ref,
                                               glm::vec2 u);
@@ -77,6 +85,8 @@ std::optional<ShapeSample> sample_solid_angle(const TriangleMesh& mesh,
                                               const glm::vec3& ref, glm::vec2 u);
 
 float pdf_solid_angle(const Rectangle& rectangle, const glm::vec3& ref, const glm::vec3& point,
+                      const glm::vec3& normal);
+float pdf_solid_angle(const PreparedRectangle& rectangle, const glm::vec3& ref, const glm::vec3& point,
                       const glm::vec3& normal);
 float pdf_solid_angle(const Disk& disk, const glm::vec3& ref, const glm::vec3& point,
                       const glm::vec3& normal);

@@ -22,24 +22,26 @@ float interpolated_error(const glm::dvec3& weighted_abs_sum) {
 }
 }  // namespace
 
-SurfacePoint rectangle_point(const Rectangle& r, double u, double v) {
-  const glm::dvec3 c(r.corner), e1(r.edge1), e2(r.edge2);
-  const glm::dvec3 p = c + u * e1 + v * e2;
+SurfacePoint rectangle_point(const PreparedRectangle& r, double u, double v) {
+  const glm::dvec3 p = r.corner + u * r.edge1 + v * r.edge2;
   // Embree splits the quad (v0 v1 v2 v3) = (c, c+e1, c+e1+e2, c+e2) into the
   // triangles (v0, v1, v3) and (v2, v3, v1); weight the vertices of the one hit.
-  const glm::dvec3 a0 = glm::abs(c), a1 = glm::abs(c + e1), a2 = glm::abs(c + e1 + e2),
-                   a3 = glm::abs(c + e2);
+  const glm::dvec3* a = r.abs_vertex;
   glm::dvec3 weighted;
   if (u + v <= 1.0) {
-    weighted = std::abs(1.0 - u - v) * a0 + std::abs(u) * a1 + std::abs(v) * a3;
+    weighted = std::abs(1.0 - u - v) * a[0] + std::abs(u) * a[1] + std::abs(v) * a[3];
   } else {
-    weighted = std::abs(u + v - 1.0) * a2 + std::abs(1.0 - u) * a3 + std::abs(1.0 - v) * a1;
+    weighted = std::abs(u + v - 1.0) * a[2] + std::abs(1.0 - u) * a[3] + std::abs(1.0 - v) * a[1];
   }
   SurfacePoint out;
   out.position = glm::vec3(p);
-  out.normal = r.normal();
+  out.normal = r.normal;
   out.position_error = interpolated_error(weighted);
   return out;
+}
+
+SurfacePoint rectangle_point(const Rectangle& r, double u, double v) {
+  return rectangle_point(prepare_rectangle(r), u, v);
 }
 
 SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, double b1, double b2) {

@@ -17,6 +17,7 @@
 #include <glm/vec3.hpp>
 
 #include "geometry/disk.h"
+#include "geometry/prepared_rectangle.h"
 #include "geometry/rectangle.h"
 #include "geometry/sphere.h"
 #include "geometry/triangle_mesh.h"
@@ -29,7 +30,9 @@ struct SurfacePoint {
   float position_error = 0.0f;         // bound on |position - exact surface point|
 };
 
-// corner + u edge1 + v edge2.
+// corner + u edge1 + v edge2. The prepared form reuses the rectangle's
+// precomputed normal and vertex magnitudes (same result).
+SurfacePoint rectangle_point(const PreparedRectangle& rectangle, double u, double v);
 SurfacePoint rectangle_point(const Rectangle& rectangle, double u, double v);
 // (1 - b1 - b2) v0 + b1 v1 + b2 v2 of a mesh triangle.
 SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, double b1, double b2);
