@@ -5,6 +5,7 @@ candela_library(geometry
     geometry_scene.cpp
     mesh_area_distribution.cpp
     prepared_rectangle.cpp
+    prepared_triangle.cpp
     ray_offset.cpp
     rectangle.cpp
     shape.cpp

@@ -14,6 +14,7 @@
 #include "geometry/float_rounding.h"
 #include "geometry/mesh_area_distribution.h"
 #include "geometry/prepared_rectangle.h"
+#include "geometry/prepared_triangle.h"
 #include "geometry/shape_intersection.h"
 
 namespace candela {
@@ -154,6 +155,7 @@ struct Entry {
   double area = 0.0;
   // What every hit (and light sample) on the shape shares, built at commit:
   PreparedRectangle rectangle;                 // rectangles
+  std::vector<PreparedTriangle> triangles;     // meshes: one per kept triangle
 };
 
 Entry entry_of(Shape shape, std::vector<std::uint32_t> source_triangle = {}) {
@@ -236,6 +238,7 @@ GeometryHandle GeometryScene::Impl::make_geometry(Entry& e) {
     std::memcpy(v, m->positions.data(), m->positions.size() * sizeof(glm::vec3));
     std::memcpy(t, m->indices.data(), m->indices.size() * sizeof(std::uint32_t));
     e.distribution = MeshAreaDistribution(*m);
+    e.triangles = prepare_triangles(*m);
     return g;
   }
   GeometryHandle g = new_geometry(device, RTC_GEOMETRY_TYPE_USER);
@@ -354,7 +357,7 @@ std::optional<SurfaceHit> GeometryScene::intersect(const Ray& ray) const {
   if (std::holds_alternative<Rectangle>(e.shape)) {
     hit = rectangle_hit(e.rectangle, t, rh.hit.u, rh.hit.v);
   } else if (const auto* m = std::get_if<TriangleMesh>(&e.shape)) {
-    hit = triangle_hit(*m, rh.hit.primID, t, rh.hit.u, rh.hit.v);
+    hit = triangle_hit(*m, e.triangles[rh.hit.primID], rh.hit.primID, t, rh.hit.u, rh.hit.v);
     hit.primitive_index = e.source_triangle[rh.hit.primID];
   } else if (const auto* sp = std::get_if<Sphere>(&e.shape)) {
     hit = sphere_hit(*sp, ray, t);

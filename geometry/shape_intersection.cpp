@@ -160,8 +160,8 @@ SurfaceHit rectangle_hit(const Rectangle& rectangle, float t, float u, float v) 
   return rectangle_hit(prepare_rectangle(rectangle), t, u, v);
 }
 
-SurfaceHit triangle_hit(const TriangleMesh& mesh, std::size_t triangle, float t, float b1,
-                        float b2) {
+SurfaceHit triangle_hit(const TriangleMesh& mesh, const PreparedTriangle& prepared, std::size_t triangle,
+                        float t, float b1, float b2) {
   // Keep the barycentrics inside the triangle (see rectangle_hit).
   b1 = std::max(b1, 0.0f);
   b2 = std::max(b2, 0.0f);
@@ -170,7 +170,7 @@ SurfaceHit triangle_hit(const TriangleMesh& mesh, std::size_t triangle, float t,
     b1 /= sum;
     b2 = 1.0f - b1;
   }
-  const SurfacePoint point = triangle_point(mesh, triangle, b1, b2);
+  const SurfacePoint point = triangle_point(mesh, triangle, b1, b2, prepared.geometric_normal);
   const std::uint32_t i0 = mesh.indices[3 * triangle];
   const std::uint32_t i1 = mesh.indices[3 * triangle + 1];
   const std::uint32_t i2 = mesh.indices[3 * triangle + 2];
@@ -183,34 +183,23 @@ SurfaceHit triangle_hit(const TriangleMesh& mesh, std::size_t triangle, float t,
   hit.position_error = point.position_error;
   hit.primitive_index = static_cast<std::uint32_t>(triangle);
 
-  const glm::vec3 ns = mesh.normals.empty()
-                           ? point.normal
-                           : b0 * mesh.normals[i0] + b1 * mesh.normals[i1] + b2 * mesh.normals[i2];
-  hit.shading_normal = usable_shading_normal(ns, point.normal);
-
-  const glm::vec3& p0 = mesh.positions[i0];
-  const glm::vec3& p1 = mesh.positions[i1];
-  const glm::vec3& p2 = mesh.positions[i2];
-  glm::vec3 dpdu = p1 - p0;  // without uvs, (u, v) = (b1, b2)
-  if (mesh.uvs.empty()) {
-    hit.uv = glm::vec2(b1, b2);
+  if (mesh.normals.empty()) {
+    // Flat shading: the triangle's own frame, built once (prepared_triangle.h).
+    hit.shading_normal = prepared.shading_normal;
+    hit.tangent = prepared.tangent;
   } else {
-    const glm::vec2& t0 = mesh.uvs[i0];
-    const glm::vec2& t1 = mesh.uvs[i1];
-    const glm::vec2& t2 = mesh.uvs[i2];
-    hit.uv = b0 * t0 + b1 * t1 + b2 * t2;
-    // Solve dp = dpdu du + dpdv dv over the edges from vertex 2.
-    const glm::dvec2 duv02 = glm::dvec2(t0) - glm::dvec2(t2);
-    const glm::dvec2 duv12 = glm::dvec2(t1) - glm::dvec2(t2);
-    const glm::dvec3 dp02 = glm::dvec3(p0) - glm::dvec3(p2);
-    const glm::dvec3 dp12 = glm::dvec3(p1) - glm::dvec3(p2);
-    const double det = duv02.x * duv12.y - duv02.y * duv12.x;
-    if (std::abs(det) > 1e-20) {
-      dpdu = glm::vec3((duv12.y * dp02 - duv02.y * dp12) / det);
-    }
+    const glm::vec3 ns = b0 * mesh.normals[i0] + b1 * mesh.normals[i1] + b2 * mesh.normals[i2];
+    hit.shading_normal = usable_shading_normal(ns, point.normal);
+    hit.tangent = Frame::from_normal_tangent(hit.shading_normal, prepared.tangent).tangent;
   }
-  hit.tangent = Frame::from_normal_tangent(hit.shading_normal, dpdu).tangent;
+  // Without uvs, (u, v) = (b1, b2).
+  hit.uv = mesh.uvs.empty() ? glm::vec2(b1, b2) : b0 * mesh.uvs[i0] + b1 * mesh.uvs[i1] + b2 * mesh.uvs[i2];
   return hit;
+}
+
+SurfaceHit triangle_hit(const TriangleMesh& mesh, std::size_t triangle, float t, float b1,
+                        float b2) {
+  return triangle_hit(mesh, prepare_triangle(mesh, triangle), triangle, t, b1, b2);
 }
 
 }  // namespace candela

@@ -11,6 +11,7 @@
 
 #include "geometry/disk.h"
 #include "geometry/prepared_rectangle.h"
+#include "geometry/prepared_triangle.h"
 #include "geometry/ray.h"
 #include "geometry/rectangle.h"
 #include "geometry/sphere.h"
@@ -48,7 +49,9 @@ SurfaceHit rectangle_hit(const Rectangle& rectangle, float t, float u, float v);
 SurfaceHit triangle_hit(const TriangleMesh& mesh, std::size_t triangle, float t, float b1,
                         float b2);
 // The same from the quantities prepared once per shape (GeometryScene's
-// path): identical results, without recomputing the normal, area and frame.
+// path): identical results, without recomputing normals, areas and frames.
 SurfaceHit rectangle_hit(const PreparedRectangle& rectangle, float t, float u, float v);
+SurfaceHit triangle_hit(const TriangleMesh& mesh, const PreparedTriangle& prepared, std::size_t triangle,
+                        float t, float b1, float b2);
 
 }  // namespace candela

@@ -44,7 +44,8 @@ SurfacePoint rectangle_point(const Rectangle& r, double u, double v) {
   return rectangle_point(prepare_rectangle(r), u, v);
 }
 
-SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, double b1, double b2) {
+SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, double b1, double b2,
+                            const glm::vec3& unit_normal) {
   const glm::dvec3 p0(mesh.positions[mesh.indices[3 * triangle]]);
   const glm::dvec3 p1(mesh.positions[mesh.indices[3 * triangle + 1]]);
   const glm::dvec3 p2(mesh.positions[mesh.indices[3 * triangle + 2]]);
@@ -54,9 +55,13 @@ SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, doub
       std::abs(b0) * glm::abs(p0) + std::abs(b1) * glm::abs(p1) + std::abs(b2) * glm::abs(p2);
   SurfacePoint out;
   out.position = glm::vec3(p);
-  out.normal = glm::vec3(glm::normalize(glm::cross(p1 - p0, p2 - p0)));
+  out.normal = unit_normal;
   out.position_error = interpolated_error(weighted);
   return out;
+}
+
+SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, double b1, double b2) {
+  return triangle_point(mesh, triangle, b1, b2, glm::vec3(glm::normalize(mesh.triangle_cross(triangle))));
 }
 
 SurfacePoint sphere_point(const Sphere& sphere, const glm::dvec3& unit_direction) {

@@ -34,8 +34,11 @@ struct SurfacePoint {
 // precomputed normal and vertex magnitudes (same result).
 SurfacePoint rectangle_point(const PreparedRectangle& rectangle, double u, double v);
 SurfacePoint rectangle_point(const Rectangle& rectangle, double u, double v);
-// (1 - b1 - b2) v0 + b1 v1 + b2 v2 of a mesh triangle.
+// (1 - b1 - b2) v0 + b1 v1 + b2 v2 of a mesh triangle; its normal computed,
+// or given (PreparedTriangle::geometric_normal).
 SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, double b1, double b2);
+SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, double b1, double b2,
+                            const glm::vec3& unit_normal);
 // center + radius * unit_direction (unit_direction is renormalized).
 SurfacePoint sphere_point(const Sphere& sphere, const glm::dvec3& unit_direction);
 // The orthogonal projection of p onto the disk's plane.

@@ -9,6 +9,7 @@
 
 #include "geometry/frame.h"
 #include "geometry/prepared_rectangle.h"
+#include "geometry/prepared_triangle.h"
 #include "geometry/shape_intersection.h"
 #include "geometry/shape_sampling.h"
 
@@ -39,6 +40,43 @@ TEST(geometry_PreparedShape, RectangleMatchesItsDefinition) {
   EXPECT_EQ(h.tangent, p.tangent);
   EXPECT_EQ(pdf_solid_angle(p, {0, 0, 0}, s.position, s.normal),
             area_to_solid_angle_pdf(p.pdf_area, {0, 0, 0}, s.position, s.normal));
+}
+
+TriangleMesh one_triangle() {
+  TriangleMesh m;
+  m.positions = {{0.2f, -0.1f, 1.3f}, {1.1f, 0.3f, 0.9f}, {0.4f, 0.8f, 1.6f}};
+  m.indices = {0, 1, 2};
+  return m;
+}
+
+TEST(geometry_PreparedShape, FlatTriangleCarriesItsWholeFrame) {
+  const TriangleMesh m = one_triangle();
+  const PreparedTriangle p = prepare_triangle(m, 0);
+  EXPECT_EQ(p.geometric_normal, glm::vec3(glm::normalize(m.triangle_cross(0))));
+  EXPECT_EQ(p.shading_normal, usable_shading_normal(p.geometric_normal, p.geometric_normal));
+  EXPECT_EQ(p.tangent, Frame::from_normal_tangent(p.shading_normal, m.positions[1] - m.positions[0]).tangent);
+  EXPECT_NEAR(glm::length(p.tangent), 1.0f, 1e-6f);
+  EXPECT_NEAR(glm::dot(p.tangent, p.shading_normal), 0.0f, 1e-6f);
+  const SurfaceHit h = triangle_hit(m, p, 0, 1.0f, 0.25f, 0.5f);
+  EXPECT_EQ(h.geometric_normal, p.geometric_normal);
+  EXPECT_EQ(h.shading_normal, p.shading_normal);
+  EXPECT_EQ(h.tangent, p.tangent);
+  EXPECT_EQ(h.uv, glm::vec2(0.25f, 0.5f));
+}
+
+TEST(geometry_PreparedShape, SmoothTriangleKeepsDpduForEachHit) {
+  TriangleMesh m = one_triangle();
+  m.normals = {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}};
+  m.uvs = {{0, 0}, {2, 0}, {0, 3}};
+  const PreparedTriangle p = prepare_triangle(m, 0);
+  EXPECT_EQ(p.tangent, triangle_dpdu(m, 0));
+  // With these uvs, dp/du = (v1 - v0) / 2.
+  const glm::vec3 expected = 0.5f * (m.positions[1] - m.positions[0]);
+  EXPECT_NEAR(glm::length(p.tangent - expected), 0.0f, 1e-6f);
+  const SurfaceHit h = triangle_hit(m, p, 0, 1.0f, 0.25f, 0.5f);
+  EXPECT_NEAR(glm::length(h.shading_normal), 1.0f, 1e-6f);
+  EXPECT_NEAR(glm::dot(h.tangent, h.shading_normal), 0.0f, 1e-6f);
+  EXPECT_GT(glm::dot(h.tangent, expected), 0.0f);
 }
 
 }  // namespace
