@@ -143,7 +143,16 @@ AreaSample sample_area(const TriangleMesh& mesh, const MeshAreaDistribution& dis
 
 std::optional<ShapeSample> sample_solid_angle(const PreparedRectangle& rectangle, const glm::vec3& ref,
                                               glm::vec2 u) {
-  return to_solid_angle(sample_area(rectangle, u), ref);
+  // to_solid_angle(sample_area(rectangle, u), ref) without the intermediate AreaSample.
+  const SurfacePoint point = rectangle_point(rectangle, u.x, u.y);
+  const float pdf = area_to_solid_angle_pdf(rectangle.pdf_area, ref, point.position, point.normal);
+  if (!(pdf > 0.0f) || !std::isfinite(pdf)) return std::nullopt;
+  ShapeSample s;
+  s.position = point.position;
+  s.normal = point.normal;
+  s.pdf_solid_angle = pdf;
+  s.position_error = point.position_error;
+  return s;
 }
 
 std::optional<ShapeSample> sample_solid_angle(const Rectangle& rectangle, const glm::vec3& ref,

@@ -11,10 +11,15 @@ namespace candela {
 
 namespace {
 // Bound for a float point whose exact counterpart is within double rounding
-// of the surface: gamma_5 |p| (Euclidean length of the per-axis bounds).
+// of the surface: gamma_5 |p| (Euclidean length of the per-axis bounds
+// gamma_5 |p_i|, which is the length of p itself).
 float analytic_error(const glm::vec3& p) {
-  return gamma_bound(5) * glm::length(glm::abs(p));
+  return gamma_bound(5) * glm::length(p);
 }
+
+// |v| per component with std::fabs (a mask, where glm::abs compares and
+// branches per component); the same values, up to the sign of a zero.
+glm::dvec3 fabs3(const glm::dvec3& v) { return {std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}; }
 
 // gamma_7 |sum_i |w_i| |v_i|| for a point interpolated from float vertices.
 float interpolated_error(const glm::dvec3& weighted_abs_sum) {
@@ -52,7 +57,7 @@ SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, doub
   const double b0 = 1.0 - b1 - b2;
   const glm::dvec3 p = b0 * p0 + b1 * p1 + b2 * p2;
   const glm::dvec3 weighted =
-      std::abs(b0) * glm::abs(p0) + std::abs(b1) * glm::abs(p1) + std::abs(b2) * glm::abs(p2);
+      std::abs(b0) * fabs3(p0) + std::abs(b1) * fabs3(p1) + std::abs(b2) * fabs3(p2);
   SurfacePoint out;
   out.position = glm::vec3(p);
   out.normal = unit_normal;
