@@ -7,6 +7,7 @@
 #include "photometry/photometric_constants.h"
 #include "spectral/blackbody.h"
 #include "spectral/cie_observer.h"
+#include "spectral/dense_spectrum.h"
 #include "spectral/spectral_integration.h"
 
 namespace candela {
@@ -56,8 +57,19 @@ Spectrum scale_to_photometric(const Spectrum& shape, double target, Vision visio
   return shape * photometric_scale(shape, target, vision);
 }
 
+namespace {
+// V and V' baked for the per-sample estimates (dense_spectrum.h): an O(1)
+// lookup in place of a binary search in the tables, the same values to
+// rounding (the tables are linear between their 1 nm nodes, which the baked
+// cubics reproduce). Built once, immutable after.
+const DenseSpectrum& dense_luminous_efficiency(Vision vision) {
+  static const DenseSpectrum photopic(photopic_v()), scotopic(scotopic_v());
+  return vision == Vision::photopic ? photopic : scotopic;
+}
+}  // namespace
+
 double estimate_photometric(const SampledSpectrum& values, const SampledWavelengths& lambda, Vision vision) {
-  const SampledSpectrum v = luminous_efficiency(vision).sample(lambda);
+  const SampledSpectrum v = dense_luminous_efficiency(vision).sample(lambda);
   double sum = 0.0;
   for (int i = 0; i < SampledSpectrum::kSize; ++i) {
     const double p = lambda.pdf(i);
