@@ -1,9 +1,11 @@
 #include "integrators/probe_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
@@ -16,6 +18,32 @@ struct Point {
   float aperture = 0.0f;
   bool luminance = false;
 };
+
+// The total sample count at which st's standard error would meet rel_error,
+// as far as its samples so far tell (the error falls as 1 / sqrt(n));
+// nullopt when they cannot tell (fewer than two samples, a zero mean or a
+// zero error).
+std::optional<double> samples_needed(const RunningStatistics& st, double rel_error) {
+  if (st.count() < 2) return std::nullopt;
+  const double goal = rel_error * std::abs(st.mean()), se = st.standard_error();
+  if (!(goal > 0.0) || !(se > 0.0) || !std::isfinite(se / goal)) return std::nullopt;
+  const double ratio = se / goal;
+  return static_cast<double>(st.count()) * ratio * ratio;
+}
+
+// The next round's batch: what the prediction says is still missing, 5 % more
+// (the variance estimate is itself noisy), between 1/16 of the samples done
+// (at least 64) and cap; cap when there is no prediction. Checking the stop
+// rule near where it will be met, instead of only after each doubling, saves
+// up to half of the samples of a relative-error run. Depends only on the
+// merged statistics, so runs stay deterministic whatever the thread count.
+std::uint64_t next_batch(std::uint64_t done, std::uint64_t cap, std::optional<double> predicted_total) {
+  if (!predicted_total) return cap;
+  const std::uint64_t least = std::min(cap, std::max<std::uint64_t>(64, done / 16));
+  const double missing = std::ceil(1.05 * *predicted_total) - static_cast<double>(done);
+  if (!(missing < static_cast<double>(cap))) return cap;
+  return std::max(least, static_cast<std::uint64_t>(std::max(0.0, missing)));
+}
 
 }  // namespace
 
@@ -63,6 +91,7 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
   // Rounds of a batch of samples for every point not yet done.
   std::uint64_t done = 0;
   std::uint64_t batch = std::clamp<std::uint64_t>(settings.samples, 64, 1024);
+  std::uint64_t cap = batch;  // doubles every round: the largest next batch
   std::vector<bool> active(points.size(), true);
   while (true) {
     // Without a relative-error target, stop exactly at the requested count.
@@ -114,15 +143,24 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
       break;
     }
     bool all_done = true;
+    // The samples the slowest active point still needs, when every one can tell.
+    bool predictable = settings.rel_error.has_value();
+    double predicted = 0.0;
     for (std::size_t k = 0; k < points.size(); ++k) {
       const auto& st = run.probes[points[k].probe].points[points[k].index].photopic;
       bool ok = done >= settings.samples;
       if (settings.rel_error) ok = ok && st.standard_error() <= *settings.rel_error * std::abs(st.mean());
       active[k] = !ok && done < settings.max_samples;
       all_done = all_done && !active[k];
+      if (active[k] && predictable) {
+        const std::optional<double> need = samples_needed(st, *settings.rel_error);
+        predictable = need.has_value();
+        if (need) predicted = std::max({predicted, *need, static_cast<double>(settings.samples)});
+      }
     }
     if (all_done) break;
-    batch = std::min<std::uint64_t>(batch * 2, 1 << 20);
+    cap = std::min<std::uint64_t>(cap * 2, 1 << 20);
+    batch = next_batch(done, cap, predictable ? std::optional<double>(predicted) : std::nullopt);
   }
   for (std::size_t i = 0; i < probes.size(); ++i) run.probes[i].time_s = probe_time[i];
   if (settings.rel_error) {
