@@ -110,13 +110,17 @@ SurfaceHit sphere_hit(const Sphere& sphere, const Ray& ray, float t) {
   const glm::dvec3 p = glm::dvec3(ray.origin) + td * glm::dvec3(ray.direction);
   glm::dvec3 d = p - glm::dvec3(sphere.center);
   if (!(glm::dot(d, d) > 0.0)) d = -glm::dvec3(ray.direction);  // cannot happen for r > 0
-  const SurfacePoint point = sphere_point(sphere, d);
   const glm::dvec3 n = glm::normalize(d);
-  double phi = std::atan2(n.y, n.x);
-  if (phi < 0.0) phi += 2.0 * std::numbers::pi;
-  const double theta = std::acos(std::clamp(n.z, -1.0, 1.0));
-  const glm::vec2 uv(static_cast<float>(phi / (2.0 * std::numbers::pi)),
-                     static_cast<float>(theta / std::numbers::pi));
+  const SurfacePoint point = sphere_point_at_unit(sphere, n);  // sphere_point(sphere, d), normalized once
+  // Texture coordinates (phi / 2 pi, theta / pi) in float from the float
+  // normal: nothing in the estimators depends on them, and float atan2 / acos
+  // cost half the double ones (faithful to ~1e-7, a float's resolution).
+  const glm::vec3& nf = point.normal;
+  constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
+  float phi = std::atan2(nf.y, nf.x);
+  if (phi < 0.0f) phi += kTwoPi;
+  const float theta = std::acos(std::clamp(nf.z, -1.0f, 1.0f));
+  const glm::vec2 uv(phi / kTwoPi, theta / std::numbers::pi_v<float>);
   // dp/du is along (-y, x, 0); zero at the poles, where the frame falls back.
   const glm::vec3 dpdu(static_cast<float>(-n.y), static_cast<float>(n.x), 0.0f);
   return hit_from_point(point, t, uv, dpdu);
@@ -138,18 +142,30 @@ SurfaceHit disk_hit(const Disk& disk, const Ray& ray, float t) {
   return hit_from_point(point, t, uv, frame.tangent);
 }
 
-SurfaceHit rectangle_hit(const Rectangle& rectangle, float t, float u, float v) {
+SurfaceHit rectangle_hit(const PreparedRectangle& rectangle, float t, float u, float v) {
   // Embree's (u, v) can leave [0, 1] by a rounding error for rays through an
   // edge; the point reported must lie on the rectangle, or a ray spawned
   // from a box corner could start just outside the neighbouring face.
   u = std::clamp(u, 0.0f, 1.0f);
   v = std::clamp(v, 0.0f, 1.0f);
   const SurfacePoint point = rectangle_point(rectangle, u, v);
-  return hit_from_point(point, t, glm::vec2(u, v), rectangle.edge1);
+  SurfaceHit hit;
+  hit.t = t;
+  hit.position = point.position;
+  hit.geometric_normal = point.normal;
+  hit.shading_normal = point.normal;
+  hit.tangent = rectangle.tangent;
+  hit.uv = glm::vec2(u, v);
+  hit.position_error = point.position_error;
+  return hit;
 }
 
-SurfaceHit triangle_hit(const TriangleMesh& mesh, std::size_t triangle, float t, float b1,
-                        float b2) {
+SurfaceHit rectangle_hit(const Rectangle& rectangle, float t, float u, float v) {
+  return rectangle_hit(prepare_rectangle(rectangle), t, u, v);
+}
+
+SurfaceHit triangle_hit(const TriangleMesh& mesh, const PreparedTriangle& prepared, std::size_t triangle,
+                        float t, float b1, float b2) {
   // Keep the barycentrics inside the triangle (see rectangle_hit).
   b1 = std::max(b1, 0.0f);
   b2 = std::max(b2, 0.0f);
@@ -158,7 +174,7 @@ SurfaceHit triangle_hit(const TriangleMesh& mesh, std::size_t triangle, float t,
     b1 /= sum;
     b2 = 1.0f - b1;
   }
-  const SurfacePoint point = triangle_point(mesh, triangle, b1, b2);
+  const SurfacePoint point = triangle_point(mesh, triangle, b1, b2, prepared.geometric_normal);
   const std::uint32_t i0 = mesh.indices[3 * triangle];
   const std::uint32_t i1 = mesh.indices[3 * triangle + 1];
   const std::uint32_t i2 = mesh.indices[3 * triangle + 2];
@@ -171,34 +187,23 @@ SurfaceHit triangle_hit(const TriangleMesh& mesh, std::size_t triangle, float t,
   hit.position_error = point.position_error;
   hit.primitive_index = static_cast<std::uint32_t>(triangle);
 
-  const glm::vec3 ns = mesh.normals.empty()
-                           ? point.normal
-                           : b0 * mesh.normals[i0] + b1 * mesh.normals[i1] + b2 * mesh.normals[i2];
-  hit.shading_normal = usable_shading_normal(ns, point.normal);
-
-  const glm::vec3& p0 = mesh.positions[i0];
-  const glm::vec3& p1 = mesh.positions[i1];
-  const glm::vec3& p2 = mesh.positions[i2];
-  glm::vec3 dpdu = p1 - p0;  // without uvs, (u, v) = (b1, b2)
-  if (mesh.uvs.empty()) {
-    hit.uv = glm::vec2(b1, b2);
+  if (mesh.normals.empty()) {
+    // Flat shading: the triangle's own frame, built once (prepared_triangle.h).
+    hit.shading_normal = prepared.shading_normal;
+    hit.tangent = prepared.tangent;
   } else {
-    const glm::vec2& t0 = mesh.uvs[i0];
-    const glm::vec2& t1 = mesh.uvs[i1];
-    const glm::vec2& t2 = mesh.uvs[i2];
-    hit.uv = b0 * t0 + b1 * t1 + b2 * t2;
-    // Solve dp = dpdu du + dpdv dv over the edges from vertex 2.
-    const glm::dvec2 duv02 = glm::dvec2(t0) - glm::dvec2(t2);
-    const glm::dvec2 duv12 = glm::dvec2(t1) - glm::dvec2(t2);
-    const glm::dvec3 dp02 = glm::dvec3(p0) - glm::dvec3(p2);
-    const glm::dvec3 dp12 = glm::dvec3(p1) - glm::dvec3(p2);
-    const double det = duv02.x * duv12.y - duv02.y * duv12.x;
-    if (std::abs(det) > 1e-20) {
-      dpdu = glm::vec3((duv12.y * dp02 - duv02.y * dp12) / det);
-    }
+    const glm::vec3 ns = b0 * mesh.normals[i0] + b1 * mesh.normals[i1] + b2 * mesh.normals[i2];
+    hit.shading_normal = usable_shading_normal(ns, point.normal);
+    hit.tangent = Frame::from_normal_tangent(hit.shading_normal, prepared.tangent).tangent;
   }
-  hit.tangent = Frame::from_normal_tangent(hit.shading_normal, dpdu).tangent;
+  // Without uvs, (u, v) = (b1, b2).
+  hit.uv = mesh.uvs.empty() ? glm::vec2(b1, b2) : b0 * mesh.uvs[i0] + b1 * mesh.uvs[i1] + b2 * mesh.uvs[i2];
   return hit;
+}
+
+SurfaceHit triangle_hit(const TriangleMesh& mesh, std::size_t triangle, float t, float b1,
+                        float b2) {
+  return triangle_hit(mesh, prepare_triangle(mesh, triangle), triangle, t, b1, b2);
 }
 
 }  // namespace candela

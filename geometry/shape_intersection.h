@@ -10,6 +10,8 @@
 #include <glm/vec3.hpp>
 
 #include "geometry/disk.h"
+#include "geometry/prepared_rectangle.h"
+#include "geometry/prepared_triangle.h"
 #include "geometry/ray.h"
 #include "geometry/rectangle.h"
 #include "geometry/sphere.h"
@@ -46,5 +48,10 @@ SurfaceHit disk_hit(const Disk& disk, const Ray& ray, float t);
 SurfaceHit rectangle_hit(const Rectangle& rectangle, float t, float u, float v);
 SurfaceHit triangle_hit(const TriangleMesh& mesh, std::size_t triangle, float t, float b1,
                         float b2);
+// The same from the quantities prepared once per shape (GeometryScene's
+// path): identical results, without recomputing normals, areas and frames.
+SurfaceHit rectangle_hit(const PreparedRectangle& rectangle, float t, float u, float v);
+SurfaceHit triangle_hit(const TriangleMesh& mesh, const PreparedTriangle& prepared, std::size_t triangle,
+                        float t, float b1, float b2);
 
 }  // namespace candela

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "geometry/frame.h"
+#include "geometry/octant_sincos.h"
 #include "geometry/surface_point.h"
 
 namespace candela {
@@ -63,16 +64,19 @@ glm::vec2 sample_concentric_disk(glm::vec2 u) {
   const float a = 2.0f * u.x - 1.0f;
   const float b = 2.0f * u.y - 1.0f;
   if (a == 0.0f && b == 0.0f) return {0.0f, 0.0f};
+  // Shirley & Chiu map the square of half-side r (the larger of |a|, |b|) to
+  // the circle of radius r, at the angle phi = pi/4 (b/a) when |a| > |b|,
+  // else phi = pi/2 - pi/4 (a/b). With theta = pi/4 times the smaller
+  // coordinate over the larger (in [-pi/4, pi/4]), the point is
+  // r (cos theta, sin theta), respectively r (sin theta, cos theta): one
+  // octant sine and cosine (octant_sincos.h) and no branch on the data.
   constexpr float kQuarterPi = std::numbers::pi_v<float> / 4.0f;
-  float r, phi;
-  if (std::abs(a) > std::abs(b)) {
-    r = a;
-    phi = kQuarterPi * (b / a);
-  } else {
-    r = b;
-    phi = 2.0f * kQuarterPi - kQuarterPi * (a / b);
-  }
-  return {r * std::cos(phi), r * std::sin(phi)};
+  const bool x_major = std::abs(a) > std::abs(b);
+  const float r = x_major ? a : b;
+  const float theta = kQuarterPi * ((x_major ? b : a) / r);
+  const SinCos sc = octant_sincos(theta);
+  const float c = r * sc.cos, s = r * sc.sin;
+  return {x_major ? c : s, x_major ? s : c};
 }
 
 glm::vec3 sample_uniform_triangle(glm::vec2 u) {
@@ -100,8 +104,12 @@ float area_to_solid_angle_pdf(float pdf_area, const glm::vec3& ref, const glm::v
   return std::isfinite(pdf) ? static_cast<float>(pdf) : 0.0f;
 }
 
+AreaSample sample_area(const PreparedRectangle& rectangle, glm::vec2 u) {
+  return area_sample(rectangle_point(rectangle, u.x, u.y), rectangle.pdf_area);  // float -> double -> float: exact
+}
+
 AreaSample sample_area(const Rectangle& rectangle, glm::vec2 u) {
-  return area_sample(rectangle_point(rectangle, u.x, u.y), 1.0 / rectangle.area());
+  return sample_area(prepare_rectangle(rectangle), u);
 }
 
 AreaSample sample_area(const Disk& disk, glm::vec2 u) {
@@ -133,9 +141,23 @@ AreaSample sample_area(const TriangleMesh& mesh, const MeshAreaDistribution& dis
   return s;
 }
 
+std::optional<ShapeSample> sample_solid_angle(const PreparedRectangle& rectangle, const glm::vec3& ref,
+                                              glm::vec2 u) {
+  // to_solid_angle(sample_area(rectangle, u), ref) without the intermediate AreaSample.
+  const SurfacePoint point = rectangle_point(rectangle, u.x, u.y);
+  const float pdf = area_to_solid_angle_pdf(rectangle.pdf_area, ref, point.position, point.normal);
+  if (!(pdf > 0.0f) || !std::isfinite(pdf)) return std::nullopt;
+  ShapeSample s;
+  s.position = point.position;
+  s.normal = point.normal;
+  s.pdf_solid_angle = pdf;
+  s.position_error = point.position_error;
+  return s;
+}
+
 std::optional<ShapeSample> sample_solid_angle(const Rectangle& rectangle, const glm::vec3& ref,
                                               glm::vec2 u) {
-  return to_solid_angle(sample_area(rectangle, u), ref);
+  return sample_solid_angle(prepare_rectangle(rectangle), ref, u);
 }
 
 std::optional<ShapeSample> sample_solid_angle(const Disk& disk, const glm::vec3& ref, glm::vec2 u) {
@@ -183,9 +205,14 @@ std::optional<ShapeSample> sample_solid_angle(const Sphere& sphere, const glm::v
   return s;
 }
 
+float pdf_solid_angle(const PreparedRectangle& rectangle, const glm::vec3& ref, const glm::vec3& point,
+                      const glm::vec3& normal) {
+  return area_to_solid_angle_pdf(rectangle.pdf_area, ref, point, normal);
+}
+
 float pdf_solid_angle(const Rectangle& rectangle, const glm::vec3& ref, const glm::vec3& point,
                       const glm::vec3& normal) {
-  return area_to_solid_angle_pdf(static_cast<float>(1.0 / rectangle.area()), ref, point, normal);
+  return pdf_solid_angle(prepare_rectangle(rectangle), ref, point, normal);
 }
 
 float pdf_solid_angle(const Disk& disk, const glm::vec3& ref, const glm::vec3& point,
