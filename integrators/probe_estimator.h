@@ -10,9 +10,13 @@
 //
 // A probe point exactly on a surface measures the light arriving at that
 // surface: its rays start from the point moved off the surface along the
-// normal by a bound of float rounding error (geometry/ray_offset.h), about
-// 1e-6 of the coordinates' magnitude, so the surface neither shadows nor
-// occludes the probe.
+// normal by a bound of float rounding error (geometry/ray_offset.h), 1e-6 of
+// the larger of the point's and the scene's largest coordinate (a surface's
+// rounding follows the coordinates that define it, not the point's), so the
+// surface neither shadows nor occludes the probe. A luminance probe's rays
+// start from the point moved by that bound along its viewing axis: one on a
+// surface looking away from it along (or within ~40 degrees of) the normal
+// does not see the surface; at grazing views, place it off the surface.
 
 #include <glm/vec3.hpp>
 

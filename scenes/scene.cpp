@@ -1,6 +1,7 @@
 #include "scenes/scene.h"
 
 #include <algorithm>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <numbers>
 #include <stdexcept>
@@ -62,6 +63,10 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection se
       b.emitter = s->area_lights_.back().get();
       s->lights_.push_back(b.emitter);
     }
+  }
+  if (!d.shapes.empty()) {
+    const glm::vec3 m = glm::max(glm::abs(lo), glm::abs(hi));
+    s->coordinate_magnitude_ = std::max({m.x, m.y, m.z});
   }
   const glm::vec3 centre = d.shapes.empty() ? glm::vec3(0.0f) : 0.5f * (lo + hi);
   const float radius = d.shapes.empty() ? 1.0f : std::max(1e-3f, 0.5f * glm::length(hi - lo));

@@ -34,6 +34,10 @@ class Scene {
   // with an angular diameter), in scene order; all of them are also in
   // lights(). Every ray that escapes the scene sees each.
   const std::vector<const InfiniteLight*>& infinite_lights() const { return infinite_lights_; }
+  // The largest absolute coordinate of any shape (of their bounding box; 0
+  // without shapes): float rounding of a surface point, in the intersection
+  // and in the shape's own vertices, is bounded in proportion to it.
+  float coordinate_magnitude() const { return coordinate_magnitude_; }
   bool has_specular() const { return has_specular_; }
   bool has_dispersion() const { return has_dispersion_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -52,6 +56,7 @@ class Scene {
   std::vector<const InfiniteLight*> infinite_lights_;       // owned by other_lights_
   std::vector<const Light*> lights_;
   LightSampler sampler_;
+  float coordinate_magnitude_ = 0.0f;
   bool has_specular_ = false;
   bool has_dispersion_ = false;
   std::vector<std::string> warnings_;
