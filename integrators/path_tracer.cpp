@@ -48,6 +48,9 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
   SampledSpectrum L(0.0f), beta(1.0f);
   bool specular_bounce = false;
   float prev_bsdf_pdf = 0.0f;
+  // The product of eta'^2 over the refractions so far: beta times it is the throughput without the radiance
+  // scaling of refraction, which Russian roulette looks at (pbrt-v4's etaScale, section 13.3).
+  float eta_scale = 1.0f;
   LightSampleContext prev_ctx;
   const LightSampler& sampler = scene_.light_sampler();
 
@@ -118,6 +121,7 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
     const auto bs = bsdf.sample(wo, u_lobe, u_dir, lambda);
     if (!bs || !(bs->pdf > 0.0f)) break;
     beta *= bs->weight();
+    eta_scale *= bs->eta * bs->eta;
     if (beta.is_black() || !beta.is_finite()) break;
     specular_bounce = bs->delta;
     prev_bsdf_pdf = bs->pdf;
@@ -125,7 +129,7 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
     ray = spawn_ray(*hit, glm::normalize(frame.to_world(bs->wi)));
 
     if (depth + 1 >= settings_.roulette_depth) {
-      const float m = beta.max_value();
+      const float m = beta.max_value() * eta_scale;
       if (m < settings_.roulette_threshold) {
         const float survive = m / settings_.roulette_threshold;
         if (!(stream.next_1d() < survive)) break;

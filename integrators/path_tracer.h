@@ -43,7 +43,10 @@ struct PathTracerSettings {
   int max_depth = 16;
   int roulette_depth = 3;  // scattering events before Russian roulette may end a path
   // Russian roulette as a weight window: a path whose throughput (largest
-  // component) m falls below this threshold survives with probability
+  // component, without the 1 / eta'^2 radiance scaling of the refractions
+  // along it: otherwise a path into glass of index n would be ended with
+  // probability 1 - 1 / n^2 and the survivors carry n^2 out, a heavy-tailed
+  // estimate) m falls below this threshold survives with probability
   // m / threshold and is reweighted to carry the threshold; at or above it the
   // path goes on (to max_depth). 1 is pbrt-v4's rule; smaller values trade
   // longer paths for less roulette noise (lighting tools such as Radiance stop

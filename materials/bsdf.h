@@ -25,6 +25,9 @@ struct BsdfSample {
   float pdf = 0.0f;         // solid-angle pdf of wi; for a delta lobe, the discrete probability of the lobe
   bool delta = false;       // a Dirac lobe (mirror, smooth dielectric): f and pdf are "per delta"
   bool wavelength_dependent = false;  // wi depends on the hero wavelength (dispersion)
+  // For a refraction, the relative index eta' of wi's side over wo's side (the radiance weight carries 1 / eta'^2);
+  // 1 otherwise. Russian roulette takes it out of the throughput (PathTracer).
+  float eta = 1.0f;
   // The Monte Carlo weight f |cos(wi)| / pdf, the factor a path's throughput gets.
   SampledSpectrum weight() const;
 };

@@ -52,6 +52,7 @@ std::optional<BsdfSample> Dielectric::sample_mode(const glm::vec3& wo, float u_l
   float ft = (1.0f - fr) / cos_t;
   if (radiance) ft /= etap * etap;
   s.f = SampledSpectrum(ft);
+  s.eta = etap;
   if (!(s.pdf > 0.0f)) return std::nullopt;
   return s;
 }
