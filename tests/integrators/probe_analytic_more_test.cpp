@@ -10,6 +10,7 @@
 #include <string>
 
 #include "integrators/probe_runner.h"
+#include "integrators/probe_test_support.h"
 #include "scenes/scene_loader.h"
 
 namespace candela {
@@ -19,13 +20,7 @@ constexpr double kPi = std::numbers::pi;
 
 // Runs the probes of a scene and prints each with the exact value (the figures quoted in the note).
 ProbeRun measure(const std::string& json, std::uint64_t samples, const std::string& file = "probes.json") {
-  const SceneDescription d = parse_scene(json, file);
-  const auto scene = Scene::build(d);
-  ProbeRunSettings s;
-  s.samples = samples;
-  s.seed = 3;
-  s.tracer.max_depth = d.render.max_depth;
-  return run_probes(*scene, d.probes, s);
+  return test::run_scene_probes(json, samples, 3, file);
 }
 
 void check(const ProbeRun& run, std::size_t probe, double exact, double bias, double max_rel_sigma, const char* what) {

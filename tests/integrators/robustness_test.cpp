@@ -8,6 +8,7 @@
 #include <string>
 
 #include "integrators/probe_runner.h"
+#include "integrators/probe_test_support.h"
 #include "integrators/renderer.h"
 #include "scenes/scene_loader.h"
 
@@ -31,13 +32,7 @@ std::string fmt(const char* format, Args... args) {
 }
 
 ProbeRun measure(const std::string& json, std::uint64_t samples) {
-  const SceneDescription d = parse_scene(json, "robustness.json");
-  const auto scene = Scene::build(d);
-  ProbeRunSettings s;
-  s.samples = samples;
-  s.seed = 11;
-  s.tracer.max_depth = d.render.max_depth;
-  return run_probes(*scene, d.probes, s);
+  return test::run_scene_probes(json, samples, 11, "robustness.json");
 }
 
 // |estimate - exact| < 4 sigma + bias, the estimate finite, and sigma below max_rel_sigma of the value
