@@ -110,17 +110,13 @@ SurfaceHit sphere_hit(const Sphere& sphere, const Ray& ray, float t) {
   const glm::dvec3 p = glm::dvec3(ray.origin) + td * glm::dvec3(ray.direction);
   glm::dvec3 d = p - glm::dvec3(sphere.center);
   if (!(glm::dot(d, d) > 0.0)) d = -glm::dvec3(ray.direction);  // cannot happen for r > 0
+  const SurfacePoint point = sphere_point(sphere, d);
   const glm::dvec3 n = glm::normalize(d);
-  const SurfacePoint point = sphere_point_at_unit(sphere, n);  // sphere_point(sphere, d), normalized once
-  // Texture coordinates (phi / 2 pi, theta / pi) in float from the float
-  // normal: nothing in the estimators depends on them, and float atan2 / acos
-  // cost half the double ones (faithful to ~1e-7, a float's resolution).
-  const glm::vec3& nf = point.normal;
-  constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
-  float phi = std::atan2(nf.y, nf.x);
-  if (phi < 0.0f) phi += kTwoPi;
-  const float theta = std::acos(std::clamp(nf.z, -1.0f, 1.0f));
-  const glm::vec2 uv(phi / kTwoPi, theta / std::numbers::pi_v<float>);
+  double phi = std::atan2(n.y, n.x);
+  if (phi < 0.0) phi += 2.0 * std::numbers::pi;
+  const double theta = std::acos(std::clamp(n.z, -1.0, 1.0));
+  const glm::vec2 uv(static_cast<float>(phi / (2.0 * std::numbers::pi)),
+                     static_cast<float>(theta / std::numbers::pi));
   // dp/du is along (-y, x, 0); zero at the poles, where the frame falls back.
   const glm::vec3 dpdu(static_cast<float>(-n.y), static_cast<float>(n.x), 0.0f);
   return hit_from_point(point, t, uv, dpdu);

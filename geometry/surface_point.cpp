@@ -70,10 +70,7 @@ SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, doub
 }
 
 SurfacePoint sphere_point(const Sphere& sphere, const glm::dvec3& unit_direction) {
-  return sphere_point_at_unit(sphere, glm::normalize(unit_direction));
-}
-
-SurfacePoint sphere_point_at_unit(const Sphere& sphere, const glm::dvec3& n) {
+  const glm::dvec3 n = glm::normalize(unit_direction);
   const glm::dvec3 p = glm::dvec3(sphere.center) + static_cast<double>(sphere.radius) * n;
   SurfacePoint out;
   out.position = glm::vec3(p);

@@ -41,8 +41,6 @@ SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, doub
                             const glm::vec3& unit_normal);
 // center + radius * unit_direction (unit_direction is renormalized).
 SurfacePoint sphere_point(const Sphere& sphere, const glm::dvec3& unit_direction);
-// The same for a direction already normalized (in double) by the caller, used as it is.
-SurfacePoint sphere_point_at_unit(const Sphere& sphere, const glm::dvec3& unit_normal);
 // The orthogonal projection of p onto the disk's plane.
 SurfacePoint disk_point(const Disk& disk, const glm::dvec3& p);
 
