@@ -9,7 +9,10 @@
 // user geometry intersected exactly (shape_intersection.h), never
 // tessellated. The scene is built in Embree's robust mode, so edges shared
 // by rectangles or triangles with bit-identical vertices are watertight.
-// Embree's geometry ID of a shape is its shape index.
+// Embree's geometry ID of a shape is its shape index. At commit every
+// rectangle and mesh triangle also gets the constants its hits and light
+// samples share (prepared_rectangle.h, prepared_triangle.h: 36 bytes per
+// triangle), so the per-hit code does not recompute normals, areas or frames.
 
 #include <cstddef>
 #include <cstdint>
