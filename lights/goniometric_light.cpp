@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "lights/punctual_sample.h"
 #include "photometry/photometry.h"
 #include "spectral/spectral_integration.h"
 
@@ -102,18 +103,12 @@ double GoniometricLight::intensity(const glm::vec3& w) const {
 
 std::optional<LightLiSample> GoniometricLight::sample_li(const LightSampleContext& ctx, const glm::vec2&,
                                                          const SampledWavelengths& lambda) const {
-  const glm::vec3 d = position_ - ctx.p;
-  const float d2 = glm::dot(d, d);
-  if (!(d2 > 0.0f)) return std::nullopt;
-  LightLiSample s;
-  s.distance = std::sqrt(d2);
-  s.wi = d / s.distance;
-  const double i = intensity(-s.wi);
+  auto s = punctual_sample(position_, ctx.p);
+  if (!s) return std::nullopt;
+  const double i = intensity(-s->wi);
   if (!(i > 0.0)) return std::nullopt;
-  s.p_light = position_;
-  s.pdf = 1.0f;
-  s.delta = true;
-  s.radiance = shape_.sample(lambda) * static_cast<float>(i / static_cast<double>(d2));
+  const double d2 = static_cast<double>(s->distance) * static_cast<double>(s->distance);
+  s->radiance = shape_.sample(lambda) * static_cast<float>(i / d2);
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "lights/punctual_sample.h"
 #include "materials/hemisphere_sampling.h"
 #include "photometry/photometry.h"
 #include "spectral/spectral_integration.h"
@@ -16,16 +17,8 @@ PointLight::PointLight(glm::vec3 position, Spectrum intensity)
 
 std::optional<LightLiSample> PointLight::sample_li(const LightSampleContext& ctx, const glm::vec2&,
                                                    const SampledWavelengths& lambda) const {
-  const glm::vec3 d = position_ - ctx.p;
-  const float d2 = glm::dot(d, d);
-  if (!(d2 > 0.0f)) return std::nullopt;
-  LightLiSample s;
-  s.distance = std::sqrt(d2);
-  s.wi = d / s.distance;
-  s.p_light = position_;
-  s.pdf = 1.0f;
-  s.delta = true;
-  s.radiance = intensity_.sample(lambda) / d2;
+  auto s = punctual_sample(position_, ctx.p);
+  if (s) s->radiance = intensity_.sample(lambda) / (s->distance * s->distance);
   return s;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lights/punctual_sample.h"
 #include "geometry/frame.h"
 #include "photometry/photometry.h"
 #include "spectral/spectral_integration.h"
@@ -54,18 +55,11 @@ float SpotLight::falloff(float cos_theta) const {
 
 std::optional<LightLiSample> SpotLight::sample_li(const LightSampleContext& ctx, const glm::vec2&,
                                                   const SampledWavelengths& lambda) const {
-  const glm::vec3 d = position_ - ctx.p;
-  const float d2 = glm::dot(d, d);
-  if (!(d2 > 0.0f)) return std::nullopt;
-  LightLiSample s;
-  s.distance = std::sqrt(d2);
-  s.wi = d / s.distance;
-  const float f = falloff(glm::dot(direction_, -s.wi));
+  auto s = punctual_sample(position_, ctx.p);
+  if (!s) return std::nullopt;
+  const float f = falloff(glm::dot(direction_, -s->wi));
   if (!(f > 0.0f)) return std::nullopt;
-  s.p_light = position_;
-  s.pdf = 1.0f;
-  s.delta = true;
-  s.radiance = intensity_.sample(lambda) * (f / d2);
+  s->radiance = intensity_.sample(lambda) * (f / (s->distance * s->distance));
   return s;
 }
 
