@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/integrator_options.h"
 #include "candela/default_scene.h"
 #include "scenes/scene.h"
 #include "scenes/scene_error.h"
@@ -68,6 +69,12 @@ nlohmann::json describe(const SceneDescription& d, const Scene& scene) {
   j["builds"] = builds;
   j["skips"] = skips;
   j["warnings"] = scene.warnings();
+  // What render and measure would run by default (the scene's render.integrator, else auto), and why.
+  PathTracerSettings path;
+  path.max_depth = d.render.max_depth;
+  const IntegratorSettings settings = resolve_integrator_settings({}, d, path);
+  const IntegratorPlan plan = plan_integrator(scene, settings);
+  j["integrator"] = integrator_json(*make_integrator(scene, settings, plan), plan);
   return j;
 }
 
@@ -88,6 +95,12 @@ void print_text(const nlohmann::json& j) {
   for (const auto& b : j["builds"]) std::cout << "  " << b.get<std::string>() << "\n";
   std::cout << "skips\n";
   for (const auto& s : j["skips"]) std::cout << "  " << s.get<std::string>() << "\n";
+  const auto& in = j["integrator"];
+  std::cout << "integrator " << in["name"].get<std::string>() << ": " << in["reason"].get<std::string>() << "\n";
+  for (const auto& [k, v] : in["parameters"].items()) std::cout << "  " << k << " " << v.get<std::string>() << "\n";
+  if (in.contains("caustic_map")) std::cout << "  caustic map: " << in["caustic_map"].get<std::string>() << "\n";
+  if (in.contains("global_map")) std::cout << "  global map: " << in["global_map"].get<std::string>() << "\n";
+  std::cout << "  error bars: " << in["error_meaning"].get<std::string>() << "\n";
   for (const auto& w : j["warnings"]) std::cout << "warning: " << w.get<std::string>() << "\n";
 }
 

@@ -20,7 +20,9 @@
 #include "imaging/atomic_file.h"
 #include "imaging/false_colour.h"
 #include "imaging/png_writer.h"
+#include "app/integrator_options.h"
 #include "integrators/probe_runner.h"
+#include "integrators/unsampled_light_check.h"
 #include "scenes/scene_error.h"
 #include "scenes/scene_loader.h"
 
@@ -34,6 +36,7 @@ struct MeasureOptions {
   std::uint64_t seed = 0;
   int threads = 0;
   std::string json, csv, false_colour, scale = "linear", convergence;
+  IntegratorOptions integrator;
 };
 
 std::atomic<bool> g_measure_interrupted{false};
@@ -88,6 +91,7 @@ nlohmann::ordered_json probe_json(const ProbeResult& r) {
   }
   j["samples"] = samples;
   j["time_s"] = r.time_s;
+  j["warnings"] = r.warnings;
   return j;
 }
 
@@ -151,6 +155,16 @@ int run(const MeasureOptions& opt) {
   s.tracer.max_depth = d.render.max_depth;
   if (d.render.roulette_threshold) s.tracer.roulette_threshold = static_cast<float>(*d.render.roulette_threshold);
   s.cancel = &g_measure_interrupted;
+  const IntegratorSettings integrator_settings = resolve_integrator_settings(opt.integrator, d, s.tracer);
+  const IntegratorPlan plan = plan_integrator(*scene, integrator_settings);
+  const auto integrator = make_integrator(*scene, integrator_settings, plan);
+  const bool passes = integrator->name() != "path";
+  // A pass-based integrator counts passes: 16 by default, at least 4 with a relative-error target.
+  if (passes) {
+    s.samples = opt.samples.value_or(opt.rel_error ? 4 : 16);
+    if (opt.rel_error && !opt.time_s && !opt.samples) s.max_samples = 4096;
+  }
+  std::cerr << "candela measure: integrator " << integrator->name() << " (" << plan.reason << ")\n";
   // Error against run time: one CSV row per probe point and round; and a
   // progress line with ETA on a terminal.
   std::ostringstream convergence;
@@ -176,17 +190,21 @@ int run(const MeasureOptions& opt) {
   };
   g_measure_interrupted = false;
   auto previous = std::signal(SIGINT, on_measure_interrupt);
-  const ProbeRun run = run_probes(*scene, d.probes, s);
+  ProbeRun run = integrator->measure(d.probes, s);
+  // Light the path tracer cannot sample (a delta light seen through specular surfaces), named per probe.
+  if (!passes) {
+    const UnsampledLightReport report = check_unsampled_light(*scene, d.probes, {});
+    for (std::size_t i = 0; i < run.probes.size() && i < report.probe_warnings.size(); ++i)
+      for (const auto& w : report.probe_warnings[i]) run.probes[i].warnings.push_back(w);
+  }
   std::signal(SIGINT, previous);
   if (tty) std::fprintf(stderr, "\n");
 
   nlohmann::ordered_json out;
   out["probes"] = nlohmann::ordered_json::array();
   for (const auto& r : run.probes) out["probes"].push_back(probe_json(r));
-  out["run"] = {{"integrator", "path tracer (next-event estimation to every light + MIS hemisphere sampling)"},
+  out["run"] = {{"integrator", integrator_json(*integrator, plan)},
                 {"seed", opt.seed},
-                {"max_depth", s.tracer.max_depth},
-                {"roulette_threshold", s.tracer.roulette_threshold},
                 {"total_time_s", run.total_time_s},
                 {"stopped_early", run.stopped_early},
                 {"converged", run.converged},
@@ -194,6 +212,9 @@ int run(const MeasureOptions& opt) {
                 {"scene", d.file}};
   if (opt.rel_error) out["run"]["rel_error_target"] = *opt.rel_error;
   print_table(out["probes"]);
+  for (const auto& p : out["probes"])
+    for (const auto& w : p["warnings"])
+      std::cerr << "candela measure: warning: probe " << p["name"].get<std::string>() << ": " << w.get<std::string>() << "\n";
   if (run.stopped_early) std::cerr << "candela measure: stopped early (time limit or Ctrl-C); the figures above are what was computed\n";
   if (opt.rel_error && !run.converged) std::cerr << "candela measure: warning: not every probe reached the requested relative error\n";
   if (!opt.json.empty()) write_text_atomically(opt.json, out.dump(2) + "\n");
@@ -237,6 +258,7 @@ void add_measure_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--csv", opt->csv, "Write the results as CSV (one row per probe or grid point)");
   cmd->add_option("--convergence", opt->convergence,
                   "Write error against run time as CSV: every probe point's estimate and standard error after each round");
+  add_integrator_options(*cmd, opt->integrator);
   cmd->add_option("--false-colour", opt->false_colour, "Write each illuminance grid as a false-colour PNG with a legend in lux");
   cmd->add_option("--scale", opt->scale, "False-colour scale")->check(CLI::IsMember({"linear", "log"}))->capture_default_str();
   cmd->callback([opt, &exit_code] {

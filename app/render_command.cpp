@@ -21,7 +21,9 @@
 #include "imaging/exr_writer.h"
 #include "imaging/ocio_config.h"
 #include "imaging/png_writer.h"
+#include "app/integrator_options.h"
 #include "integrators/renderer.h"
+#include "integrators/unsampled_light_check.h"
 #include "scenes/scene_error.h"
 #include "scenes/scene_loader.h"
 
@@ -39,6 +41,7 @@ struct RenderOptions {
   std::optional<double> exposure_ev;
   std::string light_selection = "power";
   std::string resolution;  // "WxH", overriding the camera's
+  IntegratorOptions integrator;
 };
 
 // "640x360" -> {640, 360}; throws std::invalid_argument naming the option.
@@ -81,6 +84,14 @@ int run(const RenderOptions& opt) {
     settings.tracer.roulette_threshold = static_cast<float>(*d.render.roulette_threshold);
   settings.seed = opt.seed.value_or(d.render.seed);
   settings.threads = opt.threads.value_or(0);
+  const IntegratorSettings integrator_settings = resolve_integrator_settings(opt.integrator, d, settings.tracer);
+  const IntegratorPlan plan = plan_integrator(*scene, integrator_settings);
+  const auto integrator = make_integrator(*scene, integrator_settings, plan);
+  std::cerr << "candela render: integrator " << integrator->name() << " (" << plan.reason << ")\n";
+  // Light the chosen estimator cannot sample, said before the render, not hidden in it.
+  std::vector<std::string> image_warnings;
+  if (integrator->name() == "path") image_warnings = check_unsampled_light(*scene, {}, {}).image_warnings;
+  for (const auto& w : image_warnings) std::cerr << "candela render: warning: " << w << "\n";
   Film film(c.width, c.height, bins);
 
   RenderControl control;
@@ -96,7 +107,7 @@ int run(const RenderOptions& opt) {
   }
   g_interrupted = false;
   auto previous = std::signal(SIGINT, on_interrupt);
-  const RenderStats stats = render_image(*scene, camera, settings, film, control);
+  const RenderStats stats = integrator->render(camera, settings, film, control);
   std::signal(SIGINT, previous);
   if (tty) std::fprintf(stderr, "\n");
   if (stats.stopped_early)
@@ -110,7 +121,12 @@ int run(const RenderOptions& opt) {
     for (int x = 0; x < c.width; ++x) min_spp = std::min(min_spp, film.samples(x, y));
   RenderMetadata meta;
   meta.samples_per_pixel = static_cast<int>(min_spp);
-  meta.integrator = "path";
+  meta.integrator = integrator->name();
+  for (const auto& p : integrator->parameters()) meta.extra["candela.integrator." + p.name] = p.value;
+  meta.extra["candela.integratorReason"] = plan.reason;
+  meta.extra["candela.stderrMeaning"] = integrator->error_meaning();
+  for (std::size_t i = 0; i < image_warnings.size(); ++i)
+    meta.extra["candela.warning" + std::to_string(i)] = image_warnings[i];
   meta.render_time_seconds = stats.seconds;
   meta.seed = settings.seed;
   meta.scene_file = d.file;
@@ -170,6 +186,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
                   "Next-event light choice: power (proportional to radiant power) or uniform")
       ->check(CLI::IsMember({"power", "uniform"}))
       ->capture_default_str();
+  add_integrator_options(*cmd, opt->integrator);
   cmd->add_option("--ocio-config", opt->ocio_config, "OCIO config (default: $OCIO, else Candela's own)");
   cmd->callback([opt, &exit_code] {
     try {

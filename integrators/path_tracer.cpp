@@ -8,26 +8,6 @@
 #include "geometry/ray_offset.h"
 
 namespace candela {
-namespace {
-
-// The shading frame at a hit. SurfaceHit's shading normal is unit and its
-// tangent unit and orthogonal to it (the geometry builds them with
-// Frame::from_normal_tangent); when they are so to float precision the frame
-// is taken as it is, which is what Frame::from_shading would return up to
-// rounding, without its two normalisations. Anything else goes through
-// from_shading, which repairs it.
-Frame shading_frame(const SurfaceHit& hit) {
-  const glm::vec3& n = hit.shading_normal;
-  const glm::vec3& t = hit.tangent;
-  constexpr float kTolerance = 1e-6f;  // a few float ulps of 1
-  const float nn = glm::dot(n, n), tt = glm::dot(t, t), nt = glm::dot(n, t);
-  if (std::abs(nn - 1.0f) <= kTolerance && std::abs(tt - 1.0f) <= kTolerance && std::abs(nt) <= kTolerance)
-    return Frame{t, glm::cross(n, t), n};
-  return Frame::from_shading(n, hit.geometric_normal, t);
-}
-
-}  // namespace
-
 PathTracer::PathTracer(const Scene& scene, PathTracerSettings settings) : scene_(scene), settings_(settings) {
   const LightSampler& sampler = scene_.light_sampler();
   emitter_probability_.assign(scene_.geometry().shape_count(), 0.0f);
@@ -52,7 +32,6 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
   // scaling of refraction, which Russian roulette looks at (pbrt-v4's etaScale, section 13.3).
   float eta_scale = 1.0f;
   LightSampleContext prev_ctx;
-  const LightSampler& sampler = scene_.light_sampler();
 
   for (int depth = 0;; ++depth) {
     if (observer) observer->cast(depth == 0 ? RayKind::camera : RayKind::bounce, ray);
@@ -90,30 +69,12 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
     const Bsdf& bsdf = *binding.bsdf;
     const Frame frame = shading_frame(*hit);
     const glm::vec3 wo = frame.to_local(-ray.direction);
-    const LightSampleContext ctx{hit->position, hit->geometric_normal};
+    const LightSampleContext ctx{hit->position, hit->geometric_normal};  // for the MIS weight of the next emitter hit
 
     // Next-event estimation.
-    if (!bsdf.is_specular() && sampler.size() > 0) {
-      const auto choice = sampler.sample(stream.next_1d());
-      const glm::vec2 u_light = stream.next_2d();
-      if (choice.light && choice.probability > 0.0f) {
-        const auto ls = choice.light->sample_li(ctx, u_light, lambda);
-        if (ls && ls->pdf > 0.0f) {
-          const glm::vec3 wi = frame.to_local(ls->wi);
-          const SampledSpectrum f = bsdf.eval(wo, wi, lambda) * abs_cos_theta(wi);
-          if (!f.is_black()) {
-            const Ray shadow = std::isinf(ls->distance) ? spawn_ray(*hit, ls->wi) : spawn_ray_to(*hit, ls->p_light);
-            if (observer) observer->cast(RayKind::shadow, shadow);
-            ++counts.shadow;
-            if (!scene_.geometry().occluded(shadow)) {
-              const float light_pdf = choice.probability * ls->pdf;
-              const float w = ls->delta ? 1.0f : power_heuristic(light_pdf, bsdf.pdf(wo, wi, lambda));
-              L += beta * f * ls->radiance * (w / light_pdf);
-            }
-          }
-        }
-      }
-    }
+    if (!bsdf.is_specular())
+      L += beta * estimate_direct_light(scene_, ShadingPoint{&*hit, &bsdf, frame, wo}, lambda, stream,
+                                        DirectLightWeighting::mis, counts, observer);
 
     // BSDF sampling for the next vertex.
     const float u_lobe = stream.next_1d();

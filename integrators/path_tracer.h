@@ -9,35 +9,14 @@
 #include <vector>
 
 #include "geometry/ray.h"
+#include "integrators/next_event.h"
+#include "integrators/ray_counts.h"
 #include "integrators/sample_stream.h"
 #include "scenes/scene.h"
 #include "spectral/sampled_spectrum.h"
 #include "spectral/sampled_wavelengths.h"
 
 namespace candela {
-
-// The rays a path casts: the camera ray, one ray per bounce, one shadow ray
-// per next-event estimate that reaches the occlusion test.
-enum class RayKind : std::uint8_t { camera, bounce, shadow };
-
-struct RayCounts {
-  std::uint64_t camera = 0, bounce = 0, shadow = 0;
-  std::uint64_t total() const { return camera + bounce + shadow; }
-  RayCounts& operator+=(const RayCounts& o) {
-    camera += o.camera, bounce += o.bounce, shadow += o.shadow;
-    return *this;
-  }
-};
-
-// Instrumentation (benchmarks): sees every ray the tracer casts, in order.
-// Camera and bounce rays are nearest-hit queries over [tmin, tmax], shadow
-// rays occlusion queries over [tmin, tmax]. Called from the rendering
-// threads: an implementation shared between threads must be thread-safe.
-class RayObserver {
- public:
-  virtual ~RayObserver() = default;
-  virtual void cast(RayKind kind, const Ray& ray) = 0;
-};
 
 struct PathTracerSettings {
   int max_depth = 16;
@@ -73,11 +52,5 @@ class PathTracer {
   std::vector<float> emitter_probability_;
   std::vector<float> infinite_probability_;
 };
-
-// Power heuristic with exponent 2 (Veach 1997) for two strategies.
-inline float power_heuristic(float pdf_a, float pdf_b) {
-  const float a = pdf_a * pdf_a, b = pdf_b * pdf_b;
-  return a + b > 0.0f ? a / (a + b) : 0.0f;
-}
 
 }  // namespace candela

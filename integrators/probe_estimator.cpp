@@ -19,15 +19,16 @@ ProbeValue photometric(const SampledSpectrum& s, const SampledWavelengths& lambd
   return {estimate_photometric(s, lambda, Vision::photopic), estimate_photometric(s, lambda, Vision::scotopic)};
 }
 
+}  // namespace
+
 // A bound of the rounding error of a surface point at p: 1e-6 of the magnitude of its coordinates and of the
 // scene's (a surface's rounding follows the coordinates of the vertices that define it, which may be far larger than
 // p's: a plane through the origin given by corners 10 m away is off by up to ~4e-6 m there; 1e-6 is 8.4 FLT_EPSILON,
 // above the geometry's own bound of gamma_7 sqrt(3) = 7.2e-7 per unit), at least 1e-7 m.
-float position_error(const glm::vec3& p, float scene_magnitude) {
+float probe_position_error(const glm::vec3& p, float scene_magnitude) {
   return 1e-6f * std::max({1e-1f, std::abs(p.x), std::abs(p.y), std::abs(p.z), scene_magnitude});
 }
 
-}  // namespace
 
 ProbeEstimator::ProbeEstimator(const Scene& scene, PathTracerSettings settings, WavelengthStrategy wavelengths)
     : scene_(scene), tracer_(scene, settings), wavelengths_(wavelengths) {}
@@ -44,7 +45,7 @@ ProbeValue ProbeEstimator::illuminance(const glm::vec3& p, const glm::vec3& n, S
     const float c = glm::dot(ls->wi, n);
     if (c <= 0.0f) continue;
     Ray shadow;
-    shadow.origin = offset_ray_origin(p, n, position_error(p, scene_.coordinate_magnitude()), ls->wi);
+    shadow.origin = offset_ray_origin(p, n, probe_position_error(p, scene_.coordinate_magnitude()), ls->wi);
     shadow.direction = ls->wi;
     shadow.tmax = std::isinf(ls->distance) ? INFINITY : glm::length(ls->p_light - shadow.origin) * (1.0f - kShadowEpsilon);
     if (scene_.geometry().occluded(shadow)) continue;
@@ -60,7 +61,7 @@ ProbeValue ProbeEstimator::illuminance(const glm::vec3& p, const glm::vec3& n, S
     const Frame frame = Frame::from_normal(n);
     Ray ray;
     ray.direction = glm::normalize(frame.to_world(local));
-    ray.origin = offset_ray_origin(p, n, position_error(p, scene_.coordinate_magnitude()), ray.direction);
+    ray.origin = offset_ray_origin(p, n, probe_position_error(p, scene_.coordinate_magnitude()), ray.direction);
     // What the path tracer returns counts the first emitter with weight 1;
     // replace that by its MIS weight. Each light met along the ray (the
     // emitter hit, or every light at infinity when the ray escapes) was also
@@ -100,7 +101,7 @@ ProbeValue ProbeEstimator::luminance(const glm::vec3& p, const glm::vec3& direct
   ray.direction = glm::normalize(frame.to_world({r * std::cos(phi), r * std::sin(phi), z}));
   // Moved along the probe's axis by the rounding bound (every ray of the cone, of half-angle at most 90 degrees,
   // leaves on that side): a probe on a surface looking away from it does not see that surface.
-  ray.origin = offset_ray_origin(p, direction, position_error(p, scene_.coordinate_magnitude()), direction);
+  ray.origin = offset_ray_origin(p, direction, probe_position_error(p, scene_.coordinate_magnitude()), direction);
   return photometric(tracer_.radiance(ray, lambda, stream), lambda);
 }
 

@@ -26,6 +26,11 @@
 
 namespace candela {
 
+// The offset that moves a probe point off a surface it lies on: a bound of the
+// rounding error of a surface point at p in a scene of the given coordinate
+// magnitude (Scene::coordinate_magnitude), metres.
+float probe_position_error(const glm::vec3& p, float scene_magnitude);
+
 struct ProbeValue {
   double photopic = 0.0;  // lx or cd/m^2
   double scotopic = 0.0;  // the same with V'(lambda) and K'_m

@@ -1,5 +1,7 @@
 #include "integrators/probe_runner.h"
 
+#include "integrators/probe_points.h"
+
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -8,16 +10,36 @@
 #include <tbb/parallel_for.h>
 
 namespace candela {
-namespace {
+std::vector<ProbePoint> enumerate_probe_points(const std::vector<ProbeDescription>& probes, ProbeRun& run) {
+  std::vector<ProbePoint> points;
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    const ProbeDescription& p = probes[i];
+    ProbeResult r;
+    r.probe = &p;
+    if (p.kind == ProbeDescription::Kind::illuminance_grid) {
+      for (int b = 0; b < p.counts[1]; ++b)
+        for (int a = 0; a < p.counts[0]; ++a) {
+          ProbePoint q;
+          q.probe = i, q.index = r.points.size();
+          q.position = p.corner + p.edge1 * ((static_cast<float>(a) + 0.5f) / static_cast<float>(p.counts[0])) +
+                       p.edge2 * ((static_cast<float>(b) + 0.5f) / static_cast<float>(p.counts[1]));
+          q.normal = p.normal;
+          points.push_back(q);
+          r.points.push_back({q.position, {}, {}});
+        }
+    } else {
+      ProbePoint q;
+      q.probe = i, q.position = p.position, q.normal = p.normal, q.direction = p.direction;
+      q.luminance = p.kind == ProbeDescription::Kind::luminance;
+      q.aperture = p.aperture_deg * std::numbers::pi_v<float> / 180.0f;
+      points.push_back(q);
+      r.points.push_back({q.position, {}, {}});
+    }
+    run.probes.push_back(std::move(r));
+  }
+  return points;
+}
 
-struct Point {
-  std::size_t probe = 0, index = 0;
-  glm::vec3 position{0.0f}, normal{0.0f}, direction{0.0f};
-  float aperture = 0.0f;
-  bool luminance = false;
-};
-
-}  // namespace
 
 ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& probes, const ProbeRunSettings& settings) {
   using clock = std::chrono::steady_clock;
@@ -28,32 +50,7 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                   static_cast<std::size_t>(settings.threads));
   ProbeRun run;
-  std::vector<Point> points;
-  for (std::size_t i = 0; i < probes.size(); ++i) {
-    const ProbeDescription& p = probes[i];
-    ProbeResult r;
-    r.probe = &p;
-    if (p.kind == ProbeDescription::Kind::illuminance_grid) {
-      for (int b = 0; b < p.counts[1]; ++b)
-        for (int a = 0; a < p.counts[0]; ++a) {
-          Point q;
-          q.probe = i, q.index = r.points.size();
-          q.position = p.corner + p.edge1 * ((static_cast<float>(a) + 0.5f) / static_cast<float>(p.counts[0])) +
-                       p.edge2 * ((static_cast<float>(b) + 0.5f) / static_cast<float>(p.counts[1]));
-          q.normal = p.normal;
-          points.push_back(q);
-          r.points.push_back({q.position, {}, {}});
-        }
-    } else {
-      Point q;
-      q.probe = i, q.position = p.position, q.normal = p.normal, q.direction = p.direction;
-      q.luminance = p.kind == ProbeDescription::Kind::luminance;
-      q.aperture = p.aperture_deg * std::numbers::pi_v<float> / 180.0f;
-      points.push_back(q);
-      r.points.push_back({q.position, {}, {}});
-    }
-    run.probes.push_back(std::move(r));
-  }
+  const std::vector<ProbePoint> points = enumerate_probe_points(probes, run);
   const ProbeEstimator estimator(scene, settings.tracer);
   std::vector<double> probe_time(probes.size(), 0.0);
   const auto stop_now = [&] {
@@ -88,7 +85,7 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
         chunks.push_back({k, f, std::min(target[k], f + kChunk), {}, {}, 0.0});
     tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t c) {
       Chunk& ch = chunks[c];
-      const Point& q = points[ch.point];
+      const ProbePoint& q = points[ch.point];
       const auto t0 = clock::now();
       const std::uint64_t key = (static_cast<std::uint64_t>(q.probe) << 32) | q.index;
       for (std::uint64_t s = ch.first; s < ch.last; ++s) {
@@ -102,7 +99,7 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
     });
     std::vector<double> point_time(points.size(), 0.0);
     for (const Chunk& ch : chunks) {
-      const Point& q = points[ch.point];
+      const ProbePoint& q = points[ch.point];
       ProbePointResult& out = run.probes[q.probe].points[q.index];
       out.photopic.merge(ch.photopic);
       out.scotopic.merge(ch.scotopic);

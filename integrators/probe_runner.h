@@ -56,6 +56,9 @@ struct ProbeResult {
   const ProbeDescription* probe = nullptr;
   std::vector<ProbePointResult> points;  // one, or the grid's cells (row-major along edge1 then edge2)
   double time_s = 0.0;
+  // What the figure cannot be trusted for (light the estimator cannot
+  // sample, ...); empty when there is nothing to say.
+  std::vector<std::string> warnings;
 };
 
 struct ProbeRun {

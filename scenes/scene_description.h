@@ -37,6 +37,8 @@ struct RenderSettings {
   // Russian-roulette throughput threshold (PathTracerSettings); unset: the
   // command's own default.
   std::optional<double> roulette_threshold;
+  // "auto", "path" or "photon" (integrators/integrator_plan.h); the command line may override it.
+  std::string integrator = "auto";
 };
 
 struct ShapeDescription {

@@ -49,6 +49,10 @@ RenderSettings parse_render(JsonObject o) {
   r.max_depth = o.integer_or("max_depth", r.max_depth, 1, 1000000);
   r.seed = static_cast<std::uint64_t>(o.integer_or("seed", 0, 0, 2147483647));
   r.roulette_threshold = o.optional_number("roulette_threshold", {0.0, 1.0, true});
+  r.integrator = o.string_or("integrator", r.integrator);
+  if (r.integrator != "auto" && r.integrator != "path" && r.integrator != "photon")
+    o.fail("integrator", r.integrator == "sppm" ? "path, photon or auto ('sppm', progressive photon mapping, is not available yet)"
+                                                : "path, photon or auto");
   o.finish();
   return r;
 }

@@ -1,0 +1,53 @@
+#include "app/integrator_options.h"
+
+namespace candela {
+
+void add_integrator_options(CLI::App& command, IntegratorOptions& o) {
+  command.add_option("--integrator", o.integrator,
+                     "path (path tracer), photon (photon mapping) or auto (the path tracer unless light from a delta "
+                     "light reaches diffuse surfaces through specular ones); default: the scene's render.integrator, "
+                     "else auto")
+      ->check(CLI::IsMember({"auto", "path", "photon", "sppm"}));
+  command.add_option("--photons", o.photons, "photon: photons emitted per pass for the global map (default 50000)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 32));
+  command.add_option("--caustic-photons", o.caustic_photons,
+                     "photon: photons emitted per pass for the caustic map (default 200000)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 32));
+  command.add_option("--k", o.k, "photon: nearest photons per radiance estimate (default 50)")->check(CLI::Range(2, 100000));
+  command.add_option("--gather-rays", o.gather_rays, "photon: final-gather rays per camera or probe sample (default 4)")
+      ->check(CLI::Range(0, 4096));
+  command.add_option("--kernel", o.kernel, "photon: density kernel, epanechnikov (default) or cone")
+      ->check(CLI::IsMember({"epanechnikov", "cone"}));
+}
+
+IntegratorSettings resolve_integrator_settings(const IntegratorOptions& o, const SceneDescription& scene,
+                                               const PathTracerSettings& path) {
+  IntegratorSettings s;
+  s.kind = o.integrator.empty() ? parse_integrator_kind(scene.render.integrator, scene.file + ": render.integrator")
+                                : parse_integrator_kind(o.integrator, "--integrator");
+  s.path = path;
+  s.photon.max_depth = path.max_depth;
+  if (o.photons) s.photon.global_photons = *o.photons;
+  if (o.caustic_photons) s.photon.caustic_photons = *o.caustic_photons;
+  if (o.k) s.photon.global_k = s.photon.caustic_k = *o.k;
+  if (o.gather_rays) s.photon.gather_rays = *o.gather_rays;
+  if (o.kernel == "cone") s.photon.kernel = PhotonKernel::cone;
+  return s;
+}
+
+nlohmann::ordered_json integrator_json(const Integrator& integrator, const IntegratorPlan& plan) {
+  nlohmann::ordered_json parameters = nlohmann::ordered_json::object();
+  for (const auto& p : integrator.parameters()) parameters[p.name] = p.value;
+  nlohmann::ordered_json j{{"name", integrator.name()},
+                           {"summary", integrator.summary()},
+                           {"reason", plan.reason},
+                           {"error_meaning", integrator.error_meaning()},
+                           {"parameters", parameters}};
+  if (plan.kind == IntegratorKind::photon) {
+    j["caustic_map"] = plan.caustic_reason;
+    j["global_map"] = plan.global_reason;
+  }
+  return j;
+}
+
+}  // namespace candela

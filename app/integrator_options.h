@@ -1,0 +1,31 @@
+#pragma once
+// The integrator options that `render` and `measure` share (--integrator and
+// the photon integrator's parameters), resolved against the scene's
+// render.integrator key and reported the same way by both commands.
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "integrators/integrator_plan.h"
+#include "scenes/scene_description.h"
+
+namespace candela {
+
+struct IntegratorOptions {
+  std::string integrator;  // empty: the scene's render.integrator
+  std::optional<std::uint64_t> photons, caustic_photons;
+  std::optional<int> k, gather_rays;
+  std::string kernel;
+};
+
+void add_integrator_options(CLI::App& command, IntegratorOptions& options);
+// The settings for this scene: the command line over the scene over the defaults. path carries the
+// path tracer's settings as the command already resolved them (max depth, roulette).
+IntegratorSettings resolve_integrator_settings(const IntegratorOptions& options, const SceneDescription& scene,
+                                               const PathTracerSettings& path);
+// {"name", "summary", "reason", "error_meaning", "parameters": {...}} for run records.
+nlohmann::ordered_json integrator_json(const Integrator& integrator, const IntegratorPlan& plan);
+
+}  // namespace candela

@@ -1,0 +1,45 @@
+#include "integrators/next_event.h"
+
+#include <cmath>
+
+#include "geometry/ray_offset.h"
+
+namespace candela {
+
+Frame shading_frame(const SurfaceHit& hit) {
+  const glm::vec3& n = hit.shading_normal;
+  const glm::vec3& t = hit.tangent;
+  constexpr float kTolerance = 1e-6f;  // a few float ulps of 1
+  const float nn = glm::dot(n, n), tt = glm::dot(t, t), nt = glm::dot(n, t);
+  if (std::abs(nn - 1.0f) <= kTolerance && std::abs(tt - 1.0f) <= kTolerance && std::abs(nt) <= kTolerance)
+    return Frame{t, glm::cross(n, t), n};
+  return Frame::from_shading(n, hit.geometric_normal, t);
+}
+
+SampledSpectrum estimate_direct_light(const Scene& scene, const ShadingPoint& point, const SampledWavelengths& lambda,
+                                      SampleStream& stream, DirectLightWeighting weighting, RayCounts& counts,
+                                      RayObserver* observer) {
+  const LightSampler& sampler = scene.light_sampler();
+  if (sampler.size() == 0) return SampledSpectrum(0.0f);
+  const auto choice = sampler.sample(stream.next_1d());
+  const glm::vec2 u_light = stream.next_2d();
+  if (!choice.light || !(choice.probability > 0.0f)) return SampledSpectrum(0.0f);
+  const SurfaceHit& hit = *point.hit;
+  const LightSampleContext ctx{hit.position, hit.geometric_normal};
+  const auto ls = choice.light->sample_li(ctx, u_light, lambda);
+  if (!ls || !(ls->pdf > 0.0f)) return SampledSpectrum(0.0f);
+  const glm::vec3 wi = point.frame.to_local(ls->wi);
+  const SampledSpectrum f = point.bsdf->eval(point.wo, wi, lambda) * abs_cos_theta(wi);
+  if (f.is_black()) return SampledSpectrum(0.0f);
+  const Ray shadow = std::isinf(ls->distance) ? spawn_ray(hit, ls->wi) : spawn_ray_to(hit, ls->p_light);
+  if (observer) observer->cast(RayKind::shadow, shadow);
+  ++counts.shadow;
+  if (scene.geometry().occluded(shadow)) return SampledSpectrum(0.0f);
+  const float light_pdf = choice.probability * ls->pdf;
+  const float w = ls->delta || weighting == DirectLightWeighting::unit
+                      ? 1.0f
+                      : power_heuristic(light_pdf, point.bsdf->pdf(point.wo, wi, lambda));
+  return f * ls->radiance * (w / light_pdf);
+}
+
+}  // namespace candela

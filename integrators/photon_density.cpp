@@ -1,0 +1,80 @@
+#include "integrators/photon_density.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+
+namespace candela {
+namespace {
+
+constexpr float kNormalCosine = 0.9f;  // the normal test: within ~25.8 degrees
+
+// Calls add(photon, kernel weight per unit area) for every photon of the estimate at p.
+template <class Add>
+void for_each_weighted(const PhotonMap& map, const glm::vec3& p, const glm::vec3& n,
+                       std::vector<PhotonNeighbour>& nb, Add&& add) {
+  if (map.tree.size() == 0 || map.k < 1) return;
+  map.tree.knn(p, static_cast<std::size_t>(map.k), map.max_radius, nb);
+  if (nb.empty()) return;
+  float r2 = map.max_radius * map.max_radius;
+  std::size_t farthest = nb.size();  // none left out
+  if (nb.size() >= static_cast<std::size_t>(map.k)) {
+    farthest = 0;
+    for (std::size_t i = 1; i < nb.size(); ++i)
+      if (nb[i].distance2 > nb[farthest].distance2) farthest = i;
+    r2 = nb[farthest].distance2;
+  }
+  if (!(r2 > 0.0f)) return;
+  const float pi = std::numbers::pi_v<float>;
+  for (std::size_t i = 0; i < nb.size(); ++i) {
+    if (i == farthest) continue;
+    const Photon& ph = map.tree[nb[i].index];
+    if (glm::dot(ph.normal(), n) < kNormalCosine) continue;
+    const float u2 = nb[i].distance2 / r2;
+    float w;
+    if (map.kernel == PhotonKernel::epanechnikov) {
+      w = 2.0f / (pi * r2) * (1.0f - u2);
+    } else {
+      const float k = map.cone_k;
+      w = (1.0f - std::sqrt(u2) / k) / ((1.0f - 2.0f / (3.0f * k)) * pi * r2);
+    }
+    if (w > 0.0f) add(ph, w);
+  }
+}
+
+// The photon's power at the query's wavelengths: a hero-only photon (after a
+// dispersive event) stands for all four samples with its hero power; when the
+// query's path kept only its hero too, that factor is counted once, by the path.
+SampledSpectrum power_for(const Photon& ph, const SampledWavelengths& lambda) {
+  SampledSpectrum s = ph.power_spectrum();
+  if (ph.hero_only() && lambda.secondary_terminated()) s /= static_cast<float>(SampledSpectrum::kSize);
+  return s;
+}
+
+}  // namespace
+
+SampledSpectrum photon_radiance(const PhotonMap& map, const ShadingPoint& point, const glm::vec3& n,
+                                const SampledWavelengths& lambda, std::vector<PhotonNeighbour>& scratch) {
+  SampledSpectrum L(0.0f);
+  for_each_weighted(map, point.hit->position, n, scratch, [&](const Photon& ph, float w) {
+    const glm::vec3 wi = point.frame.to_local(ph.incoming());
+    L += point.bsdf->eval(point.wo, wi, lambda) * power_for(ph, lambda) * w;
+  });
+  return L;
+}
+
+SampledSpectrum photon_irradiance(const PhotonMap& map, const glm::vec3& p, const glm::vec3& n,
+                                  const SampledWavelengths& lambda, std::vector<PhotonNeighbour>& scratch) {
+  SampledSpectrum E(0.0f);
+  for_each_weighted(map, p, n, scratch, [&](const Photon& ph, float w) {
+    if (glm::dot(ph.incoming(), n) > 0.0f) E += power_for(ph, lambda) * w;
+  });
+  return E;
+}
+
+std::string to_string(PhotonKernel kernel) {
+  return kernel == PhotonKernel::epanechnikov ? "epanechnikov" : "cone";
+}
+
+}  // namespace candela

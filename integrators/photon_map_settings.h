@@ -1,0 +1,39 @@
+#pragma once
+// The parameters of the photon integrator (integrators/photon_integrator.h),
+// each reported with the value used. Counts are per pass: every pass emits
+// its own photons at its own wavelengths and is an independent estimate.
+
+#include <cstdint>
+#include <string>
+
+namespace candela {
+
+// The density-estimation kernel of the radiance estimate. Both are normalised
+// over the disk of the k-th nearest photon's distance r, and both sum over the
+// k - 1 photons inside it: the k-th one only sets r. Under k-nearest-neighbour
+// estimation this is what makes the estimate unbiased for a locally uniform
+// photon density (for a Poisson process pi r_k^2 rho is Gamma(k) distributed
+// and E[(k-1) / (pi r_k^2)] = rho; García et al. 2014); the bias left comes
+// from the density's curvature over the disk (measured in the tests).
+enum class PhotonKernel {
+  epanechnikov,  // K = (2 / (pi r^2)) (1 - d^2 / r^2)
+  cone,          // Jensen's cone filter, w = 1 - d / (k_cone r), normalised by (1 - 2 / (3 k_cone)) pi r^2
+};
+
+struct PhotonMapSettings {
+  std::uint64_t global_photons = 50'000;    // emitted per pass for the global map
+  std::uint64_t caustic_photons = 200'000;  // emitted per pass for the caustic map
+  int global_k = 50, caustic_k = 50;        // nearest photons per radiance estimate
+  // Largest radius of a radiance estimate, metres; 0: from the scene, 5 % of
+  // its bounding-sphere radius (global) and 1 % (caustic).
+  float global_max_radius = 0.0f, caustic_max_radius = 0.0f;
+  PhotonKernel kernel = PhotonKernel::epanechnikov;
+  float cone_k = 1.1f;   // the cone filter's parameter (>= 1)
+  int gather_rays = 4;   // final-gather rays per camera sample (or probe sample) at the first diffuse point
+  int probe_samples = 64;  // probe samples per point and pass (each with its own next-event and gather rays)
+  int max_depth = 16;    // scattering events of photons and camera paths
+};
+
+std::string to_string(PhotonKernel kernel);
+
+}  // namespace candela

@@ -1,0 +1,44 @@
+#pragma once
+// The first pass of photon mapping: photons leave the lights in proportion to
+// their radiant power (Scene::emission_sampler, whatever the next-event
+// selection is), each carrying flux_weight / (P(light) N) in W/nm at the
+// pass's wavelengths, and are traced with the BSDFs' importance (adjoint)
+// sampling. At each scattering event Russian roulette follows the lecture's
+// rule for several channels: the photon goes on with probability
+// P = max_i(beta_i w_i) / max_i(beta_i) (w the event's weight f |cos| / p per
+// wavelength, at most 1) and survivors carry beta w / P, so a photon's power
+// stays near its emitted power. Nothing is stored at specular (delta) events.
+//
+//  * global map: every hit on a non-specular surface (direct hits included):
+//    the radiance estimate there is all the light reflected at that point;
+//  * caustic map: hits on a non-specular surface after a chain of one or
+//    more specular events straight from the light (L S+ D), and nothing after.
+//
+// A dispersive event keeps only the hero wavelength (its power then stands
+// for all four samples, see Photon::hero_only). Deterministic: photon i of a
+// map depends only on the seed, the pass, the map and i.
+
+#include <cstdint>
+#include <vector>
+
+#include "integrators/photon.h"
+#include "scenes/scene.h"
+#include "spectral/sampled_wavelengths.h"
+
+namespace candela {
+
+enum class PhotonMapKind : std::uint8_t { global, caustic };
+
+struct PhotonTraceStats {
+  std::uint64_t emitted = 0;  // the N every stored power is divided by
+  std::uint64_t stored = 0;
+  std::uint64_t rays = 0;
+};
+
+// Traces `count` photons for one map at the wavelengths lambda (in parallel,
+// in a deterministic order). max_depth bounds the scattering events.
+std::vector<Photon> trace_photons(const Scene& scene, PhotonMapKind kind, std::uint64_t count, int max_depth,
+                                  const SampledWavelengths& lambda, std::uint64_t seed, std::uint64_t pass,
+                                  PhotonTraceStats& stats);
+
+}  // namespace candela

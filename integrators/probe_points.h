@@ -1,0 +1,26 @@
+#pragma once
+// The points a list of probes measures at: one per illuminance or luminance
+// probe, one per cell centre of an illuminance grid (row-major along edge1,
+// then edge2). Shared by every integrator's probe loop.
+
+#include <cstddef>
+#include <glm/vec3.hpp>
+#include <vector>
+
+#include "scenes/probe_description.h"
+
+namespace candela {
+
+struct ProbeRun;
+
+struct ProbePoint {
+  std::size_t probe = 0, index = 0;  // which probe, which of its points
+  glm::vec3 position{0.0f}, normal{0.0f}, direction{0.0f};
+  float aperture = 0.0f;  // radians
+  bool luminance = false;
+};
+
+// The points, and run.probes laid out to receive their results.
+std::vector<ProbePoint> enumerate_probe_points(const std::vector<ProbeDescription>& probes, ProbeRun& run);
+
+}  // namespace candela
