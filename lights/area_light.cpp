@@ -65,6 +65,7 @@ std::optional<LightLeSample> AreaLight::sample_le(const glm::vec2& u_position, c
   s.radiance = radiance_.sample(lambda);
   s.pdf_position = a.pdf_area;
   s.pdf_direction = cosine_hemisphere_pdf(local.z) * side_probability;
+  s.cos_emission = local.z;  // cos between n and the direction, >= 0 by construction
   return s;
 }
 

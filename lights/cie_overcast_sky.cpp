@@ -128,6 +128,7 @@ std::optional<LightLeSample> CieOvercastSky::sample_le(const glm::vec2& u_positi
   s.radiance = shape_.sample(lambda) * static_cast<float>(l);
   s.pdf_position = 1.0f / (std::numbers::pi_v<float> * radius_ * radius_);
   s.pdf_direction = sky_pdf(toward_sky);
+  s.cos_emission = 1.0f;  // the disk faces the direction
   return s;
 }
 

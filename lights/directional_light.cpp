@@ -122,9 +122,13 @@ std::optional<LightLeSample> DirectionalLight::sample_le(const glm::vec2& u_posi
   if (!is_delta()) {
     s.direction = cone_direction(direction_, cone_theta(one_minus_cos_, u_direction.x), cone_phi(u_direction.y));
     s.pdf_direction = static_cast<float>(1.0 / solid_angle_);
+    // The disk faces the cone's axis, so the ray crosses it at theta from its
+    // normal: 1 - cos theta = u1 (1 - cos alpha), without cancellation.
+    s.cos_emission = static_cast<float>(1.0 - static_cast<double>(u_direction.x) * one_minus_cos_);
   } else {
     s.direction = direction_;
     s.pdf_direction = 1.0f;  // delta in direction
+    s.cos_emission = 1.0f;
   }
   s.radiance = irradiance_.sample(lambda) * radiance_scale_;
   return s;

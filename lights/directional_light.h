@@ -44,6 +44,9 @@
 //
 // Emission sampling (sample_le) and radiant_power use the disk of the scene's
 // bounding sphere perpendicular to the direction, like UniformEnvironment.
+// With an angular diameter the photon leaves that disk at theta from its
+// normal (cos_emission = cos theta), so the flux through it stays E pi r^2:
+// the cone's projected solid angle pi sin^2 alpha times L, not Omega L.
 
 #include "lights/infinite_light.h"
 #include "spectral/spectrum.h"

@@ -136,6 +136,7 @@ std::optional<LightLeSample> GoniometricLight::sample_le(const glm::vec2&, const
   s.radiance = shape_.sample(lambda) * static_cast<float>(intensity_cd);
   s.pdf_position = 1.0f;
   s.pdf_direction = static_cast<float>(p_cell / solid_angle);
+  s.cos_emission = 1.0f;  // no surface: normal stays zero
   return s;
 }
 

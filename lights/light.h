@@ -35,13 +35,32 @@ struct LightLiSample {
 };
 
 // A ray leaving a light, for photon emission.
+//
+// flux_weight() is the spectral radiant power, W nm^-1 at each sampled
+// wavelength, that this one photon carries: L cos / (pdf_position
+// pdf_direction), where for a punctual light L is its intensity (W sr^-1
+// nm^-1) and the position density is a delta of weight 1. Its expectation over
+// the light's samples is the light's spectral radiant flux Phi(lambda), so N
+// photons each carrying flux_weight() / N (divided also by the probability of
+// choosing the light, and by the wavelength pdf to integrate over lambda)
+// distribute the light's radiant_power().
 struct LightLeSample {
   glm::vec3 origin{0.0f};
   glm::vec3 direction{0.0f};
-  glm::vec3 normal{0.0f};     // at origin, zero for point lights
-  SampledSpectrum radiance;   // emitted radiance (point lights: intensity) along direction
-  float pdf_position = 0.0f;  // area density of origin (1 for a point light)
+  glm::vec3 normal{0.0f};     // of the emitting surface at origin; zero for punctual lights
+  SampledSpectrum radiance;   // emitted radiance (punctual lights: intensity) along direction
+  float pdf_position = 0.0f;  // area density of origin (1 for a punctual light)
   float pdf_direction = 0.0f; // solid-angle density of direction
+  // |cos| between normal and direction: the projection of the emitting area
+  // onto the ray. 1 for punctual lights, and for lights at infinity whose
+  // emission disk faces the sampled direction.
+  float cos_emission = 1.0f;
+
+  // W nm^-1 per sampled wavelength; zero unless both pdfs are positive.
+  SampledSpectrum flux_weight() const {
+    if (!(pdf_position > 0.0f) || !(pdf_direction > 0.0f)) return SampledSpectrum(0.0f);
+    return radiance * (cos_emission / (pdf_position * pdf_direction));
+  }
 };
 
 class Light {

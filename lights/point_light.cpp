@@ -30,6 +30,7 @@ std::optional<LightLeSample> PointLight::sample_le(const glm::vec2&, const glm::
   s.radiance = intensity_.sample(lambda);
   s.pdf_position = 1.0f;
   s.pdf_direction = uniform_sphere_pdf();
+  s.cos_emission = 1.0f;  // no surface: normal stays zero
   return s;
 }
 

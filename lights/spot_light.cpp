@@ -79,6 +79,7 @@ std::optional<LightLeSample> SpotLight::sample_le(const glm::vec2&, const glm::v
   s.radiance = intensity_.sample(lambda) * falloff(static_cast<float>(cos_theta));
   s.pdf_position = 1.0f;
   s.pdf_direction = static_cast<float>(1.0 / (2.0 * std::numbers::pi * width));
+  s.cos_emission = 1.0f;  // no surface: normal stays zero
   return s;
 }
 

@@ -65,6 +65,7 @@ std::optional<LightLeSample> UniformEnvironment::sample_le(const glm::vec2& u_po
   s.radiance = radiance_.sample(lambda);
   s.pdf_position = 1.0f / (std::numbers::pi_v<float> * radius_ * radius_);
   s.pdf_direction = uniform_sphere_pdf();
+  s.cos_emission = 1.0f;  // the disk faces the direction
   return s;
 }
 
