@@ -67,9 +67,13 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection se
   if (!d.shapes.empty()) {
     const glm::vec3 m = glm::max(glm::abs(lo), glm::abs(hi));
     s->coordinate_magnitude_ = std::max({m.x, m.y, m.z});
+    s->bounds_min_ = lo;
+    s->bounds_max_ = hi;
   }
   const glm::vec3 centre = d.shapes.empty() ? glm::vec3(0.0f) : 0.5f * (lo + hi);
   const float radius = d.shapes.empty() ? 1.0f : std::max(1e-3f, 0.5f * glm::length(hi - lo));
+  s->bounding_centre_ = centre;
+  s->bounding_radius_ = radius;
   for (const auto& l : d.lights) {
     if (l.kind == LightDescription::Kind::point) {
       s->point_lights_.push_back(std::make_unique<PointLight>(l.position, l.spectrum));
@@ -110,6 +114,7 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection se
     }
   }
   s->sampler_ = LightSampler(s->lights_, selection);
+  s->emission_sampler_ = LightSampler(s->lights_, LightSelection::power);
   s->warnings_ = d.warnings;
   for (const auto& w : s->geometry_->warnings()) s->warnings_.push_back(w);
   return s;

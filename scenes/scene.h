@@ -4,6 +4,7 @@
 // Built once from a SceneDescription, then read-only (safe to share between
 // threads).
 
+#include <glm/vec3.hpp>
 #include <memory>
 #include <vector>
 
@@ -28,7 +29,12 @@ class Scene {
 
   const GeometryScene& geometry() const { return *geometry_; }
   const ShapeBinding& binding(std::uint32_t shape_index) const { return bindings_[shape_index]; }
+  // Next-event estimation's choice of a light, with the selection passed to build().
   const LightSampler& light_sampler() const { return sampler_; }
+  // Photon emission's choice of a light: always in proportion to radiant
+  // power over lights(), whatever build() was given, so that every photon
+  // carries about the same power. Same indices as lights().
+  const LightSampler& emission_sampler() const { return emission_sampler_; }
   const std::vector<const Light*>& lights() const { return lights_; }
   // The lights at infinity (uniform environments, skies, directional lights
   // with an angular diameter), in scene order; all of them are also in
@@ -38,6 +44,16 @@ class Scene {
   // without shapes): float rounding of a surface point, in the intersection
   // and in the shape's own vertices, is bounded in proportion to it.
   float coordinate_magnitude() const { return coordinate_magnitude_; }
+  // The axis-aligned bounding box of the shapes (spheres and disks by their
+  // centre +- radius); both zero without shapes.
+  const glm::vec3& bounds_min() const { return bounds_min_; }
+  const glm::vec3& bounds_max() const { return bounds_max_; }
+  // The sphere about that box (centre, half its diagonal, at least 1e-3;
+  // origin and 1 without shapes): the lights at infinity (environments, skies,
+  // directional lights) start their photons on its disks and count their
+  // radiant power through it.
+  const glm::vec3& bounding_centre() const { return bounding_centre_; }
+  float bounding_radius() const { return bounding_radius_; }
   bool has_specular() const { return has_specular_; }
   bool has_dispersion() const { return has_dispersion_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -56,7 +72,11 @@ class Scene {
   std::vector<const InfiniteLight*> infinite_lights_;       // owned by other_lights_
   std::vector<const Light*> lights_;
   LightSampler sampler_;
+  LightSampler emission_sampler_;
   float coordinate_magnitude_ = 0.0f;
+  glm::vec3 bounds_min_{0.0f}, bounds_max_{0.0f};
+  glm::vec3 bounding_centre_{0.0f};
+  float bounding_radius_ = 1.0f;
   bool has_specular_ = false;
   bool has_dispersion_ = false;
   std::vector<std::string> warnings_;
