@@ -208,7 +208,8 @@ TEST(DirectionalLight, EmissionSamplingCarriesItsPower) {
       const auto s = sun.sample_le(up, ud, lambda);
       ASSERT_TRUE(s);
       ASSERT_LE(glm::length(s->origin - glm::vec3(1, 1, 1)), r * std::sqrt(2.0f) + 1e-4f);
-      flux.add(s->radiance[0] * std::abs(glm::dot(s->normal, s->direction)) / (s->pdf_position * s->pdf_direction));
+      EXPECT_NEAR(s->cos_emission, std::abs(glm::dot(s->normal, s->direction)), 2e-6f);
+      flux.add(s->flux_weight()[0]);
     }
     const double exact = std::numbers::pi * r * r;
     EXPECT_LT(std::abs(flux.mean() - exact), 4 * flux.standard_error() + 1e-5 * exact) << diameter << ": " << flux.mean();
