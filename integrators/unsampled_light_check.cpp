@@ -376,7 +376,7 @@ UnsampledLightReport check_unsampled_light(const Scene& scene, const std::vector
     w << "light from " << name(slot) << " lands on surfaces (" << kinds_text(r.landing_kinds, kinds)
       << ") through specular surfaces (" << kinds_text(r.specular_kinds, kinds) << "): " << r.photons << " of "
       << per_light(slot) << " particles from that light; " << cannot(slot)
-      << ", so images miss that light (caustics) and every probe misses the light those surfaces send on;"
+      << ", so renders miss that light (caustics) and probes may miss what those surfaces reflect;"
          " use --integrator photon";
     report.image_warnings.push_back(w.str());
   }

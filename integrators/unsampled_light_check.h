@@ -28,11 +28,12 @@
 // even a faint glint (a 4 % Fresnel reflection) warns.
 //
 // Cost: the particles are split evenly over the delta lights, in blocks run in
-// parallel and merged in order, so the report depends on the seed only. On the
-// tests' scenes (unsampled_light_check_test.cpp: a few rectangles, 65536
-// particles) it takes about 5-15 ms on one core of the 2-core
-// test machine (see CheckCost there); a scene without a delta light or
-// without a specular surface (Scene::has_specular) returns at once.
+// parallel and merged in order, so the report depends on the seed only, not on
+// the thread count. On the tests' scenes (unsampled_light_check_test.cpp: two
+// to four rectangles, 65536 particles, a few probes) it takes 8-16 ms on one
+// core (taskset -c 0; 20-30 ms with two threads while another process kept
+// the second core busy); a scene without a delta light or without a specular
+// surface (Scene::has_specular) returns at once without tracing.
 
 #include <cstdint>
 #include <string>

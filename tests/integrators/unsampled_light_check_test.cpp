@@ -110,6 +110,38 @@ TEST(UnsampledLightCheck, PointLightBehindGlassWarns) {
   EXPECT_GT(glass.report.probe_photons[0], 20u);
 }
 
+// A directional light without angular diameter is a delta light too; its particles start on a disk (sample_le).
+TEST(UnsampledLightCheck, SunWithoutDiameterBehindGlassWarns) {
+  std::string json = pane_scene("glass");
+  const std::string point = R"({"type": "point", "position": [0, 2, 0], "spectrum": "D65", "intensity": 1000})";
+  json.replace(json.find(point), point.size(),
+               R"({"type": "directional", "direction": [0, -1, 0], "spectrum": "D65", "illuminance": 100000})");
+  const Checked c = check(json);
+  ASSERT_EQ(c.report.probe_warnings[0].size(), 1u);
+  EXPECT_NE(c.report.probe_warnings[0][0].find("directional light #0"), std::string::npos) << c.report.probe_warnings[0][0];
+  EXPECT_GT(c.report.probe_photons[0], 20u);
+}
+
+// A 0.4 m mirror on the floor under a point light throws a 1 m caustic on a white ceiling 3 m up. A luminance probe
+// looking at it may see that light; one looking at the ceiling beside it does not.
+TEST(UnsampledLightCheck, LuminanceProbeLookingAtACausticMaySeeIt) {
+  const Checked c = check(R"({
+    "materials": {"chrome": {"type": "mirror"}, "white": {"type": "lambert", "reflectance": 0.8}},
+    "shapes": [{"type": "rectangle", "corner": [-0.2, 0, 0.2], "edge1": [0.4, 0, 0], "edge2": [0, 0, -0.4], "material": "chrome"},
+               {"type": "rectangle", "corner": [-5, 3, -5], "edge1": [10, 0, 0], "edge2": [0, 0, 10], "material": "white"}],
+    "lights": [{"type": "point", "position": [0, 2, 0], "spectrum": "D65", "intensity": 1000}],
+    "probes": [{"name": "caustic", "type": "luminance", "position": [2, 1, 0], "direction": [-0.70710678, 0.70710678, 0],
+                "aperture": 1},
+               {"name": "beside", "type": "luminance", "position": [2, 1, 0], "direction": [0.4472136, 0.8944272, 0],
+                "aperture": 1}]
+  })");
+  ASSERT_EQ(c.report.probe_warnings[0].size(), 1u);
+  EXPECT_NE(c.report.probe_warnings[0][0].find("may see"), std::string::npos) << c.report.probe_warnings[0][0];
+  EXPECT_GT(c.report.probe_photons[0], 10u);
+  EXPECT_TRUE(c.report.probe_warnings[1].empty()) << c.report.probe_warnings[1][0];
+  ASSERT_EQ(c.report.image_warnings.size(), 1u);
+}
+
 TEST(UnsampledLightCheck, PointLightBehindALambertPlateOrWithoutSpecularSurfacesDoesNotWarn) {
   const Checked plate = check(pane_scene("white"));
   EXPECT_EQ(plate.report.photons_traced, 65536u);  // the side mirror makes the check run
