@@ -41,6 +41,13 @@ float segment_distance2(const glm::vec3& o, const glm::vec3& d, float tmax, cons
   return glm::dot(q, q);
 }
 
+// False when the segment stops in front of the plane through p with unit normal n (a surface shields the
+// point), with a tolerance for a probe lying on the surface the segment ends on.
+bool reaches_plane(const glm::vec3& o, const glm::vec3& d, float tmax, const glm::vec3& p, const glm::vec3& n,
+                   float tolerance) {
+  return !std::isfinite(tmax) || glm::dot(o + tmax * d - p, n) <= tolerance;
+}
+
 // A probe as the check sees it. Grid points are placed as the probe runner places them.
 struct Target {
   ProbeDescription::Kind kind = ProbeDescription::Kind::illuminance;
@@ -110,7 +117,7 @@ class Tracer {
   Tracer(const Scene& scene, const std::vector<Target>& targets, const std::vector<int>& shape_kind,
          std::size_t light_count, const UnsampledLightCheckSettings& settings, float radius)
       : scene_(scene), targets_(targets), shape_kind_(shape_kind), lights_(light_count), settings_(settings),
-        radius_(radius), r2_(radius * radius) {}
+        radius_(radius), r2_(radius * radius), tolerance_(0.01f * radius) {}
 
   Findings new_findings() const {
     Findings f;
@@ -172,14 +179,16 @@ class Tracer {
       const Target& t = targets_[i];
       switch (t.kind) {
         case ProbeDescription::Kind::illuminance:
-          if (glm::dot(d, t.normal) < 0.0f && segment_distance2(o, d, tmax, t.position) <= r2_) {
+          if (glm::dot(d, t.normal) < 0.0f && segment_distance2(o, d, tmax, t.position) <= r2_ &&
+              reaches_plane(o, d, tmax, t.position, t.normal, tolerance_)) {
             Reach& r = reach(out, i, slot, kPass);
             r.add(photon, specular, 0);
             if (r.points.empty()) r.points.push_back(0);
           }
           break;
         case ProbeDescription::Kind::luminance:
-          if (segment_distance2(o, d, tmax, t.position) <= r2_) {
+          if (segment_distance2(o, d, tmax, t.position) <= r2_ &&
+              reaches_plane(o, d, tmax, t.position, t.direction, tolerance_)) {
             const float from_start = std::max(glm::length(t.position - o), radius_);
             const float angle = std::acos(std::clamp(glm::dot(-d, t.direction), -1.0f, 1.0f));
             if (angle <= t.aperture + std::atan(radius_ / from_start)) {
@@ -225,7 +234,8 @@ class Tracer {
     bool any = false;
     for (int j = b0; j <= b1; ++j)
       for (int i = a0; i <= a1; ++i)
-        if (segment_distance2(o, d, tmax, t.grid_point(i, j)) <= r2_) {
+        if (const glm::vec3 p = t.grid_point(i, j);
+            segment_distance2(o, d, tmax, p) <= r2_ && reaches_plane(o, d, tmax, p, t.normal, tolerance_)) {
           r.points.push_back(static_cast<std::size_t>(j) * t.counts[0] + i);
           any = true;
         }
@@ -259,6 +269,7 @@ class Tracer {
   std::size_t lights_;
   const UnsampledLightCheckSettings& settings_;
   float radius_, r2_;
+  float tolerance_;  // of reaches_plane
 };
 
 // "mirror, dielectric" from a mask over kinds.

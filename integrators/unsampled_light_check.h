@@ -13,16 +13,18 @@
 // looks where the ones that made at least one specular bounce go:
 //  * illuminance probe point (and every grid point): a path segment passes
 //    within `radius` of the point, travelling toward its front side
-//    (dot(direction, normal) < 0);
+//    (dot(direction, normal) < 0), and does not stop in front of the point's
+//    plane (a surface just in front of the probe shields it);
 //  * luminance probe: a segment passes within `radius` of the probe point,
 //    arriving from inside its viewing cone widened by the angle `radius`
-//    subtends from the segment's start; or the particle lands on a
+//    subtends from the segment's start, not stopping before the plane through
+//    the probe point across its direction; or the particle lands on a
 //    non-specular surface inside the cone (widened by `radius`), on the side
 //    the probe is, with nothing in between: the probe may then see that
 //    caustic (only surfaces seen directly; a caustic seen through a mirror is
 //    not looked for);
 //  * anywhere: a landing on a non-specular surface is a caustic an image
-//    misses, and the diffuse light it sends on is missing from every probe's
+//    misses, and what that surface reflects may be missing from the probes'
 //    indirect light too (image_warnings).
 // Particles are only evidence of reach: their power is not estimated, so
 // even a faint glint (a 4 % Fresnel reflection) warns.

@@ -76,6 +76,20 @@ TEST(UnsampledLightCheck, PointLightAboveAMirrorWarnsOnlyTheProbeFacingTheMirror
   EXPECT_NE(r.image_warnings[0].find("lambert"), std::string::npos) << r.image_warnings[0];
 }
 
+// The same probe facing down with a black shield 5 cm under it (inside the 0.2 m radius): the mirror light lands on
+// the shield, and the probe is not warned about it.
+TEST(UnsampledLightCheck, ShieldJustInFrontOfTheProbeStopsTheMirrorLight) {
+  const Checked c = check(R"({
+    "materials": {"chrome": {"type": "mirror"}, "black": {"type": "lambert", "reflectance": 0}},
+    "shapes": [{"type": "rectangle", "corner": [-5, 0, 5], "edge1": [10, 0, 0], "edge2": [0, 0, -10], "material": "chrome"},
+               {"type": "rectangle", "corner": [0.7, 0.95, 0.3], "edge1": [0.6, 0, 0], "edge2": [0, 0, -0.6], "material": "black"}],
+    "lights": [{"type": "point", "position": [0, 2, 0], "spectrum": "D65", "intensity": 1000}],
+    "probes": [{"name": "shielded", "type": "illuminance", "position": [1, 1, 0], "normal": [0, -1, 0]}]
+  })");
+  EXPECT_TRUE(c.report.probe_warnings[0].empty()) << c.report.probe_warnings[0][0];
+  EXPECT_EQ(c.report.image_warnings.size(), 1u);  // the shield is lit through the mirror
+}
+
 TEST(UnsampledLightCheck, SameSeedSameReport) {
   const Checked a = check(kMirrorFloor, {.seed = 7}), b = check(kMirrorFloor, {.seed = 7});
   EXPECT_EQ(a.report.probe_warnings, b.report.probe_warnings);
