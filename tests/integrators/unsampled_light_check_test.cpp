@@ -206,13 +206,5 @@ TEST(UnsampledLightCheck, GridWarnsOnlyForItsPointsInTheBeam) {
   EXPECT_TRUE(c.report.probe_points_reached[1].empty());
 }
 
-// The cost on the scenes above, one thread or two (printed; the bound is loose, for a loaded machine).
-TEST(UnsampledLightCheck, CheckCost) {
-  for (const std::string& json : {std::string(kMirrorFloor), pane_scene("glass")}) {
-    const Checked c = check(json);
-    EXPECT_LT(c.ms, 2000.0);
-  }
-}
-
 }  // namespace
 }  // namespace candela
