@@ -9,14 +9,7 @@
 namespace candela {
 namespace {
 
-constexpr int kLeafAxis = 3;
-
-// What the build sorts: a photon's position and where it is in the input
-// (16 bytes, half a photon, so nth_element moves less).
-struct BuildEntry {
-  glm::vec3 position;
-  std::uint32_t index;
-};
+constexpr int kLeafAxis = 3;  // the axis bits of a node without children
 
 // Nodes in the root's left subtree of a left-balanced tree of n nodes: the
 // full levels' share plus as much of the last level as fits on the left.
@@ -28,16 +21,34 @@ std::size_t left_subtree_size(std::size_t n) {
   return (half - 1) + std::min(last, half);
 }
 
-int largest_extent_axis(const BuildEntry* begin, const BuildEntry* end) {
-  glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
-  for (const BuildEntry* e = begin; e != end; ++e) {
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], e->position[a]);
-      hi[a] = std::max(hi[a], e->position[a]);
-    }
+int largest_extent_axis(const Photon* begin, const Photon* end) {
+  float lo_x = begin->position.x, lo_y = begin->position.y, lo_z = begin->position.z;
+  float hi_x = lo_x, hi_y = lo_y, hi_z = lo_z;
+  for (const Photon* e = begin + 1; e != end; ++e) {
+    lo_x = std::min(lo_x, e->position.x), hi_x = std::max(hi_x, e->position.x);
+    lo_y = std::min(lo_y, e->position.y), hi_y = std::max(hi_y, e->position.y);
+    lo_z = std::min(lo_z, e->position.z), hi_z = std::max(hi_z, e->position.z);
   }
-  const glm::vec3 extent = hi - lo;
-  return extent.x >= extent.y ? (extent.x >= extent.z ? 0 : 2) : (extent.y >= extent.z ? 1 : 2);
+  const float x = hi_x - lo_x, y = hi_y - lo_y, z = hi_z - lo_z;
+  return x >= y ? (x >= z ? 0 : 2) : (y >= z ? 1 : 2);
+}
+
+// nth_element along one axis, with the axis fixed per instantiation rather
+// than looked up in every comparison.
+template <int kAxis>
+void partition_on(Photon* first, Photon* nth, Photon* last) {
+  std::nth_element(first, nth, last,
+                   [](const Photon& a, const Photon& b) { return a.position[kAxis] < b.position[kAxis]; });
+}
+
+void partition_at(Photon* first, Photon* nth, Photon* last, int axis) {
+  if (axis == 0) {
+    partition_on<0>(first, nth, last);
+  } else if (axis == 1) {
+    partition_on<1>(first, nth, last);
+  } else {
+    partition_on<2>(first, nth, last);
+  }
 }
 
 // Restores the max-heap on distance2 after heap[0] was replaced.
@@ -63,13 +74,12 @@ PhotonKdTree::PhotonKdTree(std::vector<Photon> photons) {
   const std::size_t n = photons.size();
   if (n > std::numeric_limits<std::uint32_t>::max()) throw std::length_error("PhotonKdTree: more than 2^32 - 1 photons");
   if (n == 0) return;
-  std::vector<BuildEntry> entries(n);
-  for (std::size_t i = 0; i < n; ++i) entries[i] = {photons[i].position, static_cast<std::uint32_t>(i)};
-  photons_.resize(n);
 
-  // Subtrees still to place: heap node and its photons' range in entries.
+  // Partition the photons in place, subtree by subtree: each subtree's median
+  // stays where nth_element put it, and source[node] records where that is.
+  std::vector<std::uint32_t> source(n);
   struct Subtree {
-    std::size_t node, begin, end;
+    std::size_t node, begin, end;  // heap node, and its photons' range
   };
   std::vector<Subtree> pending;
   pending.reserve(64);
@@ -77,22 +87,40 @@ PhotonKdTree::PhotonKdTree(std::vector<Photon> photons) {
   while (!pending.empty()) {
     const Subtree s = pending.back();
     pending.pop_back();
-    BuildEntry* const first = entries.data() + s.begin;
-    BuildEntry* const last = entries.data() + s.end;
+    Photon* const first = photons.data() + s.begin;
+    Photon* const last = photons.data() + s.end;
     if (s.end - s.begin == 1) {
-      photons_[s.node] = photons[first->index];
-      photons_[s.node].set_split_axis(kLeafAxis);
+      first->set_split_axis(kLeafAxis);
+      source[s.node] = static_cast<std::uint32_t>(s.begin);
       continue;
     }
     const int axis = largest_extent_axis(first, last);
     const std::size_t median = s.begin + left_subtree_size(s.end - s.begin);
-    std::nth_element(first, entries.data() + median, last,
-                     [axis](const BuildEntry& a, const BuildEntry& b) { return a.position[axis] < b.position[axis]; });
-    photons_[s.node] = photons[entries[median].index];
-    photons_[s.node].set_split_axis(axis);
+    partition_at(first, photons.data() + median, last, axis);
+    photons[median].set_split_axis(axis);
+    source[s.node] = static_cast<std::uint32_t>(median);
     if (median > s.begin) pending.push_back({2 * s.node + 1, s.begin, median});
     if (median + 1 < s.end) pending.push_back({2 * s.node + 2, median + 1, s.end});
   }
+
+  // Then into heap order, photons[node] = photons[source[node]], in place by
+  // following each cycle of the permutation (source[i] = i marks done).
+  for (std::size_t start = 0; start < n; ++start) {
+    if (source[start] == start) continue;
+    const Photon held = photons[start];
+    std::size_t i = start;
+    for (;;) {
+      const std::size_t from = source[i];
+      source[i] = static_cast<std::uint32_t>(i);
+      if (from == start) {
+        photons[i] = held;
+        break;
+      }
+      photons[i] = photons[from];
+      i = from;
+    }
+  }
+  photons_ = std::move(photons);
 }
 
 void PhotonKdTree::knn(const glm::vec3& p, std::size_t k, float max_radius, std::vector<PhotonNeighbour>& out) const {

@@ -7,7 +7,9 @@
 // the tree costs nothing beyond the photons (32 bytes each). Each node splits
 // its subtree at the median along the axis of largest extent of the subtree's
 // bounding box; the axis is kept in the photon's two spare bits. Building is
-// O(n log n) (one nth_element and one bounding box per subtree).
+// O(n log n) (one nth_element and one bounding box per subtree), in the
+// input's own storage: the photons are partitioned in place and then permuted
+// into heap order, with 4 bytes per photon of scratch.
 //
 // Queries walk the tree with a fixed stack of far subtrees (the depth is at
 // most 31 for 32-bit indices), allocate nothing beyond the caller's output
