@@ -103,7 +103,7 @@ void print_table(const nlohmann::ordered_json& probes) {
               << p["quantity"].get<std::string>() << std::right << std::setw(14) << std::setprecision(6)
               << p["value"].get<double>() << std::setw(12) << std::setprecision(3) << p["std_error"].get<double>()
               << "  " << std::left << std::setw(8) << p["unit"].get<std::string>() << p["samples"].get<std::uint64_t>()
-              << "\n";
+              << (p["warnings"].empty() ? "" : "  (see warnings: light this estimator cannot sample)") << "\n";
     if (p.contains("min"))
       std::cout << "  grid " << p["counts"][0] << "x" << p["counts"][1] << ": min " << std::setprecision(6)
                 << p["min"].get<double>() << ", mean " << p["mean"].get<double>() << ", max " << p["max"].get<double>()

@@ -51,7 +51,7 @@ std::uint64_t trace_one(const Scene& scene, PhotonMapKind kind, std::uint64_t co
       if (store) {
         // The surface normal on the side the photon arrived from.
         const glm::vec3 n = glm::dot(hit->geometric_normal, from) >= 0.0f ? hit->geometric_normal : -hit->geometric_normal;
-        out.push_back(make_photon(hit->position, beta, from, n, lambda.secondary_terminated()));
+        out.push_back(make_photon(hit->position, from, n, beta, lambda.secondary_terminated()));
       }
       if (kind == PhotonMapKind::caustic) break;  // a caustic path ends at its first diffuse event
       specular_chain = false;

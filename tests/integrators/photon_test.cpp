@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <vector>
@@ -70,6 +72,38 @@ TEST(Photon, OctahedralRoundTripWithinTheDocumentedBound) {
   EXPECT_GT(worst, 0.8 * kOctahedral15MaxError);  // the documented bound is not loose
 }
 
+TEST(Photon, NormalCodeRoundTripWithinTheDocumentedBound) {
+  test::TestRandom rng(13);
+  std::vector<glm::vec3> dirs = special_directions(rng);
+  for (int i = 0; i < 1000000; ++i) dirs.push_back(random_direction(rng));
+  double worst = 0.0;
+  for (const glm::vec3& d : dirs) {
+    const std::uint32_t code = encode_octahedral14(d);
+    ASSERT_LT(code, 1u << 14);
+    worst = std::max(worst, angle_between(d, decode_octahedral14(code)));
+  }
+  std::printf("14-bit normal code: worst round-trip error %.5f rad\n", worst);
+  EXPECT_LE(worst, kOctahedral14MaxError);
+  EXPECT_GT(worst, 0.8 * kOctahedral14MaxError);
+}
+
+TEST(Photon, HeroOnlyFlagIsKeptApartFromDirectionsAndAxis) {
+  const glm::vec3 wi = glm::normalize(glm::vec3(0.3f, -0.2f, 0.9f)), n(0.0f, 0.0f, 1.0f);
+  Photon p = make_photon({0.0f, 0.0f, 0.0f}, wi, n, SampledSpectrum(1.0f), true);
+  EXPECT_TRUE(p.hero_only());
+  for (int axis = 0; axis < 4; ++axis) {
+    p.set_split_axis(axis);
+    EXPECT_TRUE(p.hero_only());
+    EXPECT_EQ(p.split_axis(), axis);
+  }
+  p.set_directions(n, wi);
+  EXPECT_TRUE(p.hero_only());
+  p.set_hero_only(false);
+  EXPECT_FALSE(p.hero_only());
+  EXPECT_EQ(p.split_axis(), 3);
+  EXPECT_LE(angle_between(p.incoming(), n), kOctahedral15MaxError);
+}
+
 TEST(Photon, AxisDirectionsAreExact) {
   for (int a = 0; a < 3; ++a) {
     for (float s : {-1.0f, 1.0f}) {
@@ -91,7 +125,7 @@ TEST(Photon, FieldsDoNotOverwriteEachOther) {
       p.set_split_axis(axis);
       EXPECT_EQ(p.split_axis(), axis);
       EXPECT_LE(angle_between(p.incoming(), wi), kOctahedral15MaxError);
-      EXPECT_LE(angle_between(p.normal(), n), kOctahedral15MaxError);
+      EXPECT_LE(angle_between(p.normal(), n), kOctahedral14MaxError);
     }
     p.set_directions(n, wi);  // swapped; the axis stays
     EXPECT_EQ(p.split_axis(), 0);
