@@ -12,7 +12,9 @@
 // index of wi's side over wo's side: radiance is scaled by 1 / eta'^2 across
 // the boundary (pbrt-v4 section 9.5.2, TransportMode::Radiance; Veach 1997,
 // section 5.2). sample_importance() is the same without that factor (the
-// adjoint, for photons / light tracing), weights 1 for both branches.
+// adjoint, for photons / light tracing), weights 1 for both branches. Both
+// lobes are deltas, so eval_importance() and pdf_importance() are 0 (Bsdf's
+// defaults), as eval() and pdf() are.
 //
 // Dispersion: if the index varies with wavelength, the refracted direction
 // depends on it, so both samplers terminate the secondary wavelengths

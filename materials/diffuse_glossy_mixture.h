@@ -75,6 +75,9 @@ class DiffuseGlossyMixture : public Bsdf {
   // transport simulation", ch. 3 and 5): the same lobes and densities as
   // sample() (their glossy lobes are symmetric in the two directions' roles up
   // to the 1 / cos factor, which is constant for a given wo), with f = eval(wi, wo).
+  // So Bsdf's defaults eval_importance = eval(wi, wo) and pdf_importance = pdf
+  // describe it exactly (bit for bit for the non-reciprocal lobes), and the
+  // mixture overrides neither.
   std::optional<BsdfSample> sample_importance(const glm::vec3& wo, float u_lobe, const glm::vec2& u,
                                               SampledWavelengths& lambda) const override;
 
