@@ -35,13 +35,16 @@
 // boundary itself (w.ng = 0 or w.ns = 0), so such a particle is absorbed:
 //  * no power leaks through a surface with bent normals (a closed box with
 //    smooth-normal walls stays closed to photons);
-//  * the result is never NaN or infinite, without a clamp: a clamp would bias
-//    the estimate (and fail the energy test of adjoint_transport_test.cpp).
-// Elsewhere the factor is exact and unbounded: it grows as 1 / |wo.ng| for a
-// particle arriving at a grazing geometric angle. Arrivals are distributed
-// proportionally to |wo.ng| (projected area), so the expected weight stays
-// finite (the variance grows logarithmically toward the horizon); it is
-// rounded to float's largest finite value if it would overflow.
+//  * the result is never NaN or infinite, without a clamp (a clamp would bias
+//    the estimate).
+// Elsewhere the factor is exact and unbounded, in two places: as 1 / |wo.ng|
+// for a particle arriving at a grazing geometric angle (arrivals are
+// distributed proportionally to |wo.ng|, projected area, so the expected
+// weight stays finite), and as 1 / |wi.ns| for one leaving near the shading
+// horizon (a diffuse-like lobe draws wi proportionally to |wi.ns|, so again
+// the mean is finite; the variance diverges there only logarithmically, and
+// adjoint_transport_test.cpp's 4-sigma energy tests hold). It is rounded
+// to float's largest finite value if it would overflow.
 // The path tracer (integrators/) does not apply the same rejection today: to
 // make both estimators agree also in those configurations it would reject a
 // sampled or light direction with !on_consistent_side(). That is its choice.
