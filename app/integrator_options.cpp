@@ -1,5 +1,7 @@
 #include "app/integrator_options.h"
 
+#include <cstdlib>
+
 namespace candela {
 
 void add_integrator_options(CLI::App& command, IntegratorOptions& o) {
@@ -37,7 +39,13 @@ IntegratorSettings resolve_integrator_settings(const IntegratorOptions& o, const
 
 nlohmann::ordered_json integrator_json(const Integrator& integrator, const IntegratorPlan& plan) {
   nlohmann::ordered_json parameters = nlohmann::ordered_json::object();
-  for (const auto& p : integrator.parameters()) parameters[p.name] = p.value;
+  // Numbers as JSON numbers, everything else as text.
+  for (const auto& p : integrator.parameters()) {
+    char* end = nullptr;
+    const double v = std::strtod(p.value.c_str(), &end);
+    if (!p.value.empty() && end && *end == '\0') parameters[p.name] = v;
+    else parameters[p.name] = p.value;
+  }
   nlohmann::ordered_json j{{"name", integrator.name()},
                            {"summary", integrator.summary()},
                            {"reason", plan.reason},

@@ -80,7 +80,7 @@ struct Photon {
   void set_hero_only(bool on) { packed = on ? (packed | kHeroOnlyBit) : (packed & ~kHeroOnlyBit); }
 
   int split_axis() const { return static_cast<int>(packed >> 30); }
-  void set_split_axis(int axis) { packed = (packed & kDirectionsMask) | (static_cast<std::uint32_t>(axis) << 30); }
+  void set_split_axis(int axis) { packed = (packed & ~kAxisMask) | (static_cast<std::uint32_t>(axis) << 30); }
 
  private:
   static constexpr std::uint32_t kCodeMask = (1u << 15) - 1u;

@@ -62,8 +62,8 @@ std::uint64_t trace_one(const Scene& scene, PhotonMapKind kind, std::uint64_t co
     const auto bs = bsdf->sample_importance(wo, u_lobe, u, lambda);
     if (!bs || !(bs->pdf > 0.0f)) break;
     const glm::vec3 wi = glm::normalize(frame.to_world(bs->wi));
-    const float correction = shading_normal_correction(from, wi, hit->geometric_normal, frame.z);
-    const SampledSpectrum scattered = beta * bs->weight() * correction;
+    const SampledSpectrum scattered =
+        beta * particle_scattering_weight(*bs, from, wi, hit->geometric_normal, hit->shading_normal);
     const float before = beta.max_value();
     const float survive = std::min(1.0f, before > 0.0f ? scattered.max_value() / before : 0.0f);
     if (!(u_roulette < survive)) break;

@@ -94,8 +94,11 @@ TEST(MeasureCommand, WritesJsonCsvAndFalseColour) {
   EXPECT_LE(grid["min"].get<double>(), grid["mean"].get<double>());
   EXPECT_NEAR(grid["uniformity_u0"].get<double>(), grid["min"].get<double>() / grid["mean"].get<double>(), 1e-12);
   for (const char* k : {"integrator", "seed", "total_time_s", "candela_version"}) EXPECT_TRUE(j["run"].contains(k)) << k;
-  EXPECT_NEAR(j["run"]["roulette_threshold"].get<double>(), 0.1, 1e-7);  // the probes' default
-  EXPECT_EQ(j["run"]["max_depth"].get<int>(), 16);
+  const auto& integrator = j["run"]["integrator"];
+  EXPECT_EQ(integrator["name"], "path");
+  EXPECT_NEAR(integrator["parameters"]["roulette_threshold"].get<double>(), 0.1, 1e-7);  // the probes' default
+  EXPECT_EQ(integrator["parameters"]["max_depth"].get<int>(), 16);
+  EXPECT_TRUE(j["probes"][0]["warnings"].empty());
   EXPECT_TRUE(fs::exists(csv));
   EXPECT_TRUE(fs::exists(png));
 

@@ -73,14 +73,15 @@ TEST(PhotonIntegrator, PointLightSeenInAPlaneMirror) {
   const double d2 = 4.0 + 3.6 * 3.6, exact = 1000.0 * (3.6 / std::sqrt(d2)) / d2;
   PhotonMapSettings s;
   s.caustic_photons = 100'000;
+  s.caustic_k = 400;  // one estimate per pass: the noise of a pass is about 1 / sqrt(k - 1)
   const Measured m = measure_photon(json, s, 16);
   EXPECT_TRUE(m.plan.caustic_map);
   EXPECT_FALSE(m.plan.global_map) << m.plan.global_reason;  // every non-specular surface is black
   check(m.run, 0, exact, 2e-4 * exact, "mirror image source");
 }
 
-// 2. The same spot light, 2 m above a black floor, behind a horizontal glass slab (ior 1.5, no dispersion) 0.1 m
-//    thick between y = 0.5 and 0.6. On the axis, a ray leaving the source at a small angle theta meets the floor at
+// 2. The same spot light, 2 m above a black floor, behind a horizontal glass slab (ior 1.5, no dispersion) 0.3 m
+//    thick between y = 0.5 and 0.8. On the axis, a ray leaving the source at a small angle theta meets the floor at
 //    theta (D - m t (1 - 1/n)) after m passes through the glass, so E = I sum_k T_k / (D - (2k + 1) t (1 - 1/n))^2
 //    with T_k = (1 - R)^2 R^(2k), R = ((n - 1) / (n + 1))^2 (normal-incidence Fresnel, exact on the axis).
 //    Kernel-disk bias as in case 1 (r = 1 % of the scene's radius): below 5e-4 relative.
@@ -88,14 +89,14 @@ TEST(PhotonIntegrator, PointLightThroughAGlassSlab) {
   const std::string json = R"({
     "render": {"max_depth": 16},
     "materials": {"glass": {"type": "dielectric", "ior": 1.5}, "black": {"type": "lambert", "reflectance": 0}},
-    "shapes": [{"type": "rectangle", "corner": [-2, 0.6, 2], "edge1": [4, 0, 0], "edge2": [0, 0, -4], "material": "glass"},
+    "shapes": [{"type": "rectangle", "corner": [-2, 0.8, 2], "edge1": [4, 0, 0], "edge2": [0, 0, -4], "material": "glass"},
                {"type": "rectangle", "corner": [-2, 0.5, -2], "edge1": [4, 0, 0], "edge2": [0, 0, 4], "material": "glass"},
                {"type": "rectangle", "corner": [-1, 0, 1], "edge1": [2, 0, 0], "edge2": [0, 0, -2], "material": "black"}],
     "lights": [{"type": "spot", "position": [0, 2, 0], "direction": [0, -1, 0], "cone_angle": 10,
                 "spectrum": "A", "intensity": 1000}],
     "probes": [{"name": "floor", "type": "illuminance", "position": [0, 0, 0], "normal": [0, 1, 0]}]
   })";
-  const double n = 1.5, t = 0.1, D = 2.0, R = std::pow((n - 1) / (n + 1), 2);
+  const double n = 1.5, t = 0.3, D = 2.0, R = std::pow((n - 1) / (n + 1), 2);
   double exact = 0.0;
   for (int k = 0; k < 8; ++k) {
     const double shift = (2 * k + 1) * t * (1 - 1 / n);
@@ -103,10 +104,11 @@ TEST(PhotonIntegrator, PointLightThroughAGlassSlab) {
   }
   PhotonMapSettings s;
   s.caustic_photons = 100'000;
-  const Measured m = measure_photon(json, s, 16);
+  s.caustic_k = 400;  // one estimate per pass: the noise of a pass is about 1 / sqrt(k - 1)
+  const Measured m = measure_photon(json, s, 32);
   EXPECT_TRUE(m.plan.caustic_map);
   check(m.run, 0, exact, 5e-4 * exact, "glass slab");
-  // The slab's displacement is resolved: without it (the transmission alone at distance D) the value is 3.4 % lower.
+  // The slab's displacement is resolved: without it (the transmission alone at distance D) the value is 10 % lower.
   const double undisplaced = 1000.0 * (1 - R) / (1 + R) / (D * D);
   EXPECT_GT(std::abs(m.run.probes[0].points[0].photopic.mean() - undisplaced),
             4.0 * m.run.probes[0].points[0].photopic.standard_error());
