@@ -97,7 +97,8 @@ void print_text(const nlohmann::json& j) {
   for (const auto& s : j["skips"]) std::cout << "  " << s.get<std::string>() << "\n";
   const auto& in = j["integrator"];
   std::cout << "integrator " << in["name"].get<std::string>() << ": " << in["reason"].get<std::string>() << "\n";
-  for (const auto& [k, v] : in["parameters"].items()) std::cout << "  " << k << " " << v.get<std::string>() << "\n";
+  for (const auto& [k, v] : in["parameters"].items())
+    std::cout << "  " << k << " " << (v.is_string() ? v.get<std::string>() : v.dump()) << "\n";
   if (in.contains("caustic_map")) std::cout << "  caustic map: " << in["caustic_map"].get<std::string>() << "\n";
   if (in.contains("global_map")) std::cout << "  global map: " << in["global_map"].get<std::string>() << "\n";
   std::cout << "  error bars: " << in["error_meaning"].get<std::string>() << "\n";

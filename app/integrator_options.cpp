@@ -1,5 +1,7 @@
 #include "app/integrator_options.h"
 
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
 
 namespace candela {
@@ -43,8 +45,12 @@ nlohmann::ordered_json integrator_json(const Integrator& integrator, const Integ
   for (const auto& p : integrator.parameters()) {
     char* end = nullptr;
     const double v = std::strtod(p.value.c_str(), &end);
-    if (!p.value.empty() && end && *end == '\0') parameters[p.name] = v;
-    else parameters[p.name] = p.value;
+    if (!p.value.empty() && end && *end == '\0') {
+      if (v == std::floor(v) && std::abs(v) < 9e15) parameters[p.name] = static_cast<std::int64_t>(v);
+      else parameters[p.name] = v;
+    } else {
+      parameters[p.name] = p.value;
+    }
   }
   nlohmann::ordered_json j{{"name", integrator.name()},
                            {"summary", integrator.summary()},

@@ -12,17 +12,15 @@ constexpr float kNormalCosine = 0.9f;  // the normal test: within ~25.8 degrees
 
 // Calls add(photon, kernel weight per unit area) for every photon of the estimate at p.
 template <class Add>
-void for_each_weighted(const PhotonMap& map, const glm::vec3& p, const glm::vec3& n,
+void for_each_weighted(const PhotonMap& map, int k, float max_radius, const glm::vec3& p, const glm::vec3& n,
                        std::vector<PhotonNeighbour>& nb, Add&& add) {
-  if (map.tree.size() == 0 || map.k < 1) return;
-  map.tree.knn(p, static_cast<std::size_t>(map.k), map.max_radius, nb);
+  if (map.tree.size() == 0 || k < 1) return;
+  map.tree.knn(p, static_cast<std::size_t>(k), max_radius, nb);
   if (nb.empty()) return;
-  float r2 = map.max_radius * map.max_radius;
+  float r2 = max_radius * max_radius;
   std::size_t farthest = nb.size();  // none left out
-  if (nb.size() >= static_cast<std::size_t>(map.k)) {
-    farthest = 0;
-    for (std::size_t i = 1; i < nb.size(); ++i)
-      if (nb[i].distance2 > nb[farthest].distance2) farthest = i;
+  if (nb.size() >= static_cast<std::size_t>(k)) {
+    farthest = 0;  // knn returns a max-heap on distance: the front is the k-th nearest
     r2 = nb[farthest].distance2;
   }
   if (!(r2 > 0.0f)) return;
@@ -57,7 +55,7 @@ SampledSpectrum power_for(const Photon& ph, const SampledWavelengths& lambda) {
 SampledSpectrum photon_radiance(const PhotonMap& map, const ShadingPoint& point, const glm::vec3& n,
                                 const SampledWavelengths& lambda, std::vector<PhotonNeighbour>& scratch) {
   SampledSpectrum L(0.0f);
-  for_each_weighted(map, point.hit->position, n, scratch, [&](const Photon& ph, float w) {
+  for_each_weighted(map, map.k, map.max_radius, point.hit->position, n, scratch, [&](const Photon& ph, float w) {
     const glm::vec3 wi = point.frame.to_local(ph.incoming());
     L += point.bsdf->eval(point.wo, wi, lambda) * power_for(ph, lambda) * w;
   });
@@ -65,9 +63,10 @@ SampledSpectrum photon_radiance(const PhotonMap& map, const ShadingPoint& point,
 }
 
 SampledSpectrum photon_irradiance(const PhotonMap& map, const glm::vec3& p, const glm::vec3& n,
-                                  const SampledWavelengths& lambda, std::vector<PhotonNeighbour>& scratch) {
+                                  const SampledWavelengths& lambda, std::vector<PhotonNeighbour>& scratch, int k,
+                                  float max_radius) {
   SampledSpectrum E(0.0f);
-  for_each_weighted(map, p, n, scratch, [&](const Photon& ph, float w) {
+  for_each_weighted(map, k > 0 ? k : map.k, max_radius > 0.0f ? max_radius : map.max_radius, p, n, scratch, [&](const Photon& ph, float w) {
     if (glm::dot(ph.incoming(), n) > 0.0f) E += power_for(ph, lambda) * w;
   });
   return E;

@@ -34,8 +34,10 @@ struct PhotonMap {
 // front normal n (geometric, on wo's side). scratch is reused between calls.
 SampledSpectrum photon_radiance(const PhotonMap& map, const ShadingPoint& point, const glm::vec3& n,
                                 const SampledWavelengths& lambda, std::vector<PhotonNeighbour>& scratch);
-// Irradiance at p on a surface of front normal n (W m^-2 nm^-1 at lambda).
+// Irradiance at p on a surface of front normal n (W m^-2 nm^-1 at lambda), from k photons within max_radius
+// (0: the map's own).
 SampledSpectrum photon_irradiance(const PhotonMap& map, const glm::vec3& p, const glm::vec3& n,
-                                  const SampledWavelengths& lambda, std::vector<PhotonNeighbour>& scratch);
+                                  const SampledWavelengths& lambda, std::vector<PhotonNeighbour>& scratch, int k = 0,
+                                  float max_radius = 0.0f);
 
 }  // namespace candela

@@ -53,6 +53,7 @@ PhotonIntegrator::PhotonIntegrator(const Scene& scene, PhotonMapSettings setting
   const float r = scene.bounding_radius();
   global_radius_ = settings_.global_max_radius > 0.0f ? settings_.global_max_radius : 0.05f * r;
   caustic_radius_ = settings_.caustic_max_radius > 0.0f ? settings_.caustic_max_radius : 0.01f * r;
+  probe_caustic_radius_ = settings_.caustic_max_radius > 0.0f ? settings_.caustic_max_radius : 0.05f * r;
 }
 
 std::string PhotonIntegrator::summary() const {
@@ -72,6 +73,8 @@ std::vector<IntegratorParameter> PhotonIntegrator::parameters() const {
   if (caustic_map_) {
     p.push_back({"caustic_photons_per_pass", std::to_string(settings_.caustic_photons)});
     p.push_back({"caustic_k", std::to_string(settings_.caustic_k)});
+    p.push_back({"probe_caustic_k", std::to_string(settings_.probe_caustic_k)});
+    p.push_back({"probe_caustic_max_radius_m", number(probe_caustic_radius_)});
     p.push_back({"caustic_max_radius_m", number(caustic_radius_)});
   }
   if (global_map_) {
@@ -327,7 +330,8 @@ ProbeRun PhotonIntegrator::measure(const std::vector<ProbeDescription>& probes, 
       }
       photopic /= m, scotopic /= m;
       if (maps.caustic && surface[k]) {
-        const SampledSpectrum e = photon_irradiance(*maps.caustic, q.position, q.normal, maps.lambda, scratch);
+        const SampledSpectrum e = photon_irradiance(*maps.caustic, q.position, q.normal, maps.lambda, scratch,
+                                                    settings_.probe_caustic_k, probe_caustic_radius_);
         photopic += estimate_photometric(e, maps.lambda, Vision::photopic);
         scotopic += estimate_photometric(e, maps.lambda, Vision::scotopic);
       }

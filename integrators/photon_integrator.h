@@ -68,7 +68,7 @@ class PhotonIntegrator final : public Integrator {
   const Scene& scene_;
   PhotonMapSettings settings_;
   bool caustic_map_, global_map_;
-  float global_radius_, caustic_radius_;
+  float global_radius_, caustic_radius_, probe_caustic_radius_;
 };
 
 }  // namespace candela

@@ -23,9 +23,13 @@ enum class PhotonKernel {
 struct PhotonMapSettings {
   std::uint64_t global_photons = 50'000;    // emitted per pass for the global map
   std::uint64_t caustic_photons = 200'000;  // emitted per pass for the caustic map
-  int global_k = 50, caustic_k = 50;        // nearest photons per radiance estimate
+  int global_k = 50, caustic_k = 50;        // nearest photons per radiance estimate (images)
+  // A probe takes one caustic estimate per pass at its point, whose noise is about 1 / sqrt(k - 1): probes use
+  // more photons (the bias stays small where the irradiance is smooth over the disk; measured in the tests).
+  int probe_caustic_k = 400;
   // Largest radius of a radiance estimate, metres; 0: from the scene, 5 % of
-  // its bounding-sphere radius (global) and 1 % (caustic).
+  // its bounding-sphere radius (global; and the caustic estimate of probes,
+  // where the irradiance is smooth at that scale) and 1 % (caustic, images).
   float global_max_radius = 0.0f, caustic_max_radius = 0.0f;
   PhotonKernel kernel = PhotonKernel::epanechnikov;
   float cone_k = 1.1f;   // the cone filter's parameter (>= 1)

@@ -73,7 +73,6 @@ TEST(PhotonIntegrator, PointLightSeenInAPlaneMirror) {
   const double d2 = 4.0 + 3.6 * 3.6, exact = 1000.0 * (3.6 / std::sqrt(d2)) / d2;
   PhotonMapSettings s;
   s.caustic_photons = 100'000;
-  s.caustic_k = 400;  // one estimate per pass: the noise of a pass is about 1 / sqrt(k - 1)
   const Measured m = measure_photon(json, s, 16);
   EXPECT_TRUE(m.plan.caustic_map);
   EXPECT_FALSE(m.plan.global_map) << m.plan.global_reason;  // every non-specular surface is black
@@ -104,7 +103,6 @@ TEST(PhotonIntegrator, PointLightThroughAGlassSlab) {
   }
   PhotonMapSettings s;
   s.caustic_photons = 100'000;
-  s.caustic_k = 400;  // one estimate per pass: the noise of a pass is about 1 / sqrt(k - 1)
   const Measured m = measure_photon(json, s, 32);
   EXPECT_TRUE(m.plan.caustic_map);
   check(m.run, 0, exact, 5e-4 * exact, "glass slab");
