@@ -22,6 +22,8 @@ void add_integrator_options(CLI::App& command, IntegratorOptions& o) {
       ->check(CLI::Range(0, 4096));
   command.add_option("--kernel", o.kernel, "photon: density kernel, epanechnikov (default) or cone")
       ->check(CLI::IsMember({"epanechnikov", "cone"}));
+  command.add_flag("--shadow-photons", o.shadow_photons,
+                   "photon: skip shadow rays where the lecture's shadow photons agree (an approximation)");
 }
 
 IntegratorSettings resolve_integrator_settings(const IntegratorOptions& o, const SceneDescription& scene,
@@ -36,6 +38,7 @@ IntegratorSettings resolve_integrator_settings(const IntegratorOptions& o, const
   if (o.k) s.photon.global_k = s.photon.caustic_k = *o.k;
   if (o.gather_rays) s.photon.gather_rays = *o.gather_rays;
   if (o.kernel == "cone") s.photon.kernel = PhotonKernel::cone;
+  s.photon.shadow_photons = o.shadow_photons;
   return s;
 }
 

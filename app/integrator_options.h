@@ -18,6 +18,7 @@ struct IntegratorOptions {
   std::optional<std::uint64_t> photons, caustic_photons;
   std::optional<int> k, gather_rays;
   std::string kernel;
+  bool shadow_photons = false;
 };
 
 void add_integrator_options(CLI::App& command, IntegratorOptions& options);

@@ -131,6 +131,11 @@ int run(const RenderOptions& opt) {
   meta.seed = settings.seed;
   meta.scene_file = d.file;
   meta.extra["candela.pathsTraced"] = std::to_string(stats.paths);
+  if (stats.rays.shadow_skipped) {
+    meta.extra["candela.shadowRaysSkipped"] = std::to_string(stats.rays.shadow_skipped);
+    std::cerr << "candela render: shadow photons decided " << stats.rays.shadow_skipped << " of "
+              << stats.rays.shadow_skipped + stats.rays.shadow << " next-event visibilities without a shadow ray\n";
+  }
   meta.extra["candela.samplesRequested"] = std::to_string(settings.spp);
   meta.extra["candela.stoppedEarly"] = stats.stopped_early ? "true" : "false";
   const auto written = write_exr(opt.output, image, meta);

@@ -18,7 +18,7 @@ Frame shading_frame(const SurfaceHit& hit) {
 
 SampledSpectrum estimate_direct_light(const Scene& scene, const ShadingPoint& point, const SampledWavelengths& lambda,
                                       SampleStream& stream, DirectLightWeighting weighting, RayCounts& counts,
-                                      RayObserver* observer) {
+                                      RayObserver* observer, const VisibilityHint* hint) {
   const LightSampler& sampler = scene.light_sampler();
   if (sampler.size() == 0) return SampledSpectrum(0.0f);
   const auto choice = sampler.sample(stream.next_1d());
@@ -31,10 +31,21 @@ SampledSpectrum estimate_direct_light(const Scene& scene, const ShadingPoint& po
   const glm::vec3 wi = point.frame.to_local(ls->wi);
   const SampledSpectrum f = point.bsdf->eval(point.wo, wi, lambda) * abs_cos_theta(wi);
   if (f.is_black()) return SampledSpectrum(0.0f);
-  const Ray shadow = std::isinf(ls->distance) ? spawn_ray(hit, ls->wi) : spawn_ray_to(hit, ls->p_light);
-  if (observer) observer->cast(RayKind::shadow, shadow);
-  ++counts.shadow;
-  if (scene.geometry().occluded(shadow)) return SampledSpectrum(0.0f);
+  const std::optional<bool> known =
+      hint ? hint->visible(hit.position, glm::dot(hit.geometric_normal, point.frame.to_world(point.wo)) >= 0.0f
+                                             ? hit.geometric_normal
+                                             : -hit.geometric_normal,
+                           choice.index)
+           : std::nullopt;
+  if (known) {
+    ++counts.shadow_skipped;
+    if (!*known) return SampledSpectrum(0.0f);
+  } else {
+    const Ray shadow = std::isinf(ls->distance) ? spawn_ray(hit, ls->wi) : spawn_ray_to(hit, ls->p_light);
+    if (observer) observer->cast(RayKind::shadow, shadow);
+    ++counts.shadow;
+    if (scene.geometry().occluded(shadow)) return SampledSpectrum(0.0f);
+  }
   const float light_pdf = choice.probability * ls->pdf;
   const float w = ls->delta || weighting == DirectLightWeighting::unit
                       ? 1.0f

@@ -8,6 +8,9 @@
 // The estimate is f(wo, wi) |cos(wi)| L_i w / (P(light) pdf(wi)), in the radiance
 // units of the lights (W m^-2 sr^-1 nm^-1 per unit throughput).
 
+#include <cstddef>
+#include <optional>
+
 #include "geometry/frame.h"
 #include "geometry/surface_hit.h"
 #include "integrators/ray_counts.h"
@@ -24,6 +27,17 @@ enum class DirectLightWeighting {
   unit,    // weight 1: the caller never counts emitters found by BSDF sampling
 };
 
+// What may be known, without a ray, of whether light number light_index (its
+// index in Scene::lights()) is visible from a surface point p with front
+// normal n: true, false, or nothing (then the shadow ray is cast). The photon
+// integrator's shadow photons give such hints (an approximation: see
+// integrators/shadow_photon_hint.h).
+class VisibilityHint {
+ public:
+  virtual ~VisibilityHint() = default;
+  virtual std::optional<bool> visible(const glm::vec3& p, const glm::vec3& n, std::size_t light_index) const = 0;
+};
+
 struct ShadingPoint {
   const SurfaceHit* hit = nullptr;
   const Bsdf* bsdf = nullptr;
@@ -37,10 +51,11 @@ Frame shading_frame(const SurfaceHit& hit);
 
 // Draws two uniforms from stream (light choice, point on the light) whether or
 // not the light contributes, so the stream's later dimensions do not depend on
-// the outcome. Counts (and shows the observer) the shadow ray when one is cast.
+// the outcome. Counts (and shows the observer) the shadow ray when one is cast;
+// with a hint that knows the answer, no ray is cast (counts.shadow_skipped).
 SampledSpectrum estimate_direct_light(const Scene& scene, const ShadingPoint& point, const SampledWavelengths& lambda,
                                       SampleStream& stream, DirectLightWeighting weighting, RayCounts& counts,
-                                      RayObserver* observer = nullptr);
+                                      RayObserver* observer = nullptr, const VisibilityHint* hint = nullptr);
 
 // Power heuristic with exponent 2 (Veach 1997) for two strategies.
 inline float power_heuristic(float pdf_a, float pdf_b) {

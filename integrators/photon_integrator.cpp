@@ -14,6 +14,7 @@
 #include "geometry/ray_offset.h"
 #include "integrators/probe_estimator.h"
 #include "integrators/probe_points.h"
+#include "integrators/shadow_photon_hint.h"
 #include "materials/hemisphere_sampling.h"
 #include "photometry/photometry.h"
 
@@ -68,6 +69,7 @@ std::vector<IntegratorParameter> PhotonIntegrator::parameters() const {
       {"global_map", global_map_ ? "yes" : "no"},
       {"kernel", to_string(settings_.kernel)},
       {"gather_rays", std::to_string(settings_.gather_rays)},
+      {"shadow_photons", settings_.shadow_photons ? "yes" : "no"},
   };
   if (settings_.kernel == PhotonKernel::cone) p.push_back({"cone_k", number(settings_.cone_k)});
   if (caustic_map_) {
@@ -104,6 +106,9 @@ PhotonIntegrator::PassMaps PhotonIntegrator::build_pass(std::uint64_t seed, std:
   if (global_map_)
     maps.global = build(PhotonMapKind::global, settings_.global_photons, settings_.global_k, global_radius_,
                         maps.global_stats);
+  if (settings_.shadow_photons)
+    maps.shadow = build(PhotonMapKind::shadow, settings_.shadow_photon_count, settings_.shadow_k, global_radius_,
+                        maps.shadow_stats);
   return maps;
 }
 
@@ -162,7 +167,10 @@ SampledSpectrum PhotonIntegrator::radiance(const PassMaps& maps, Ray ray, Sample
     }
     // The first non-specular point: the lecture's split of the reflected radiance.
     const ShadingPoint sp{&*hit, &bsdf, frame, wo};
-    L += beta * estimate_direct_light(scene_, sp, lambda, stream, DirectLightWeighting::unit, counts);
+    std::optional<ShadowPhotonHint> hint;
+    if (maps.shadow) hint.emplace(maps.shadow->tree, maps.shadow->k, maps.shadow->max_radius);
+    L += beta * estimate_direct_light(scene_, sp, lambda, stream, DirectLightWeighting::unit, counts, nullptr,
+                                      hint ? &*hint : nullptr);
     const glm::vec3 n = front_normal(*hit, -ray.direction);
     if (maps.caustic) L += beta * photon_radiance(*maps.caustic, sp, n, lambda, scratch);
     if (maps.global && depth + 1 < settings_.max_depth && settings_.gather_rays > 0) {
@@ -199,8 +207,8 @@ RenderStats PhotonIntegrator::render(const PerspectiveCamera& camera, const Rend
       break;
     }
     const PassMaps maps = build_pass(settings.seed, static_cast<std::uint64_t>(pass));
-    stats.rays.bounce += maps.caustic_stats.rays + maps.global_stats.rays;
-    std::atomic<std::uint64_t> camera_rays{0}, bounce_rays{0}, shadow_rays{0};
+    stats.rays.bounce += maps.caustic_stats.rays + maps.global_stats.rays + maps.shadow_stats.rays;
+    std::atomic<std::uint64_t> camera_rays{0}, bounce_rays{0}, shadow_rays{0}, skipped{0};
     tbb::parallel_for(tbb::blocked_range2d<int>(0, h, 16, 0, w, 16), [&](const tbb::blocked_range2d<int>& tile) {
       RayCounts rays;
       for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
@@ -218,8 +226,9 @@ RenderStats PhotonIntegrator::render(const PerspectiveCamera& camera, const Rend
       camera_rays.fetch_add(rays.camera, std::memory_order_relaxed);
       bounce_rays.fetch_add(rays.bounce, std::memory_order_relaxed);
       shadow_rays.fetch_add(rays.shadow, std::memory_order_relaxed);
+      skipped.fetch_add(rays.shadow_skipped, std::memory_order_relaxed);
     });
-    stats.rays += RayCounts{camera_rays.load(), bounce_rays.load(), shadow_rays.load()};
+    stats.rays += RayCounts{camera_rays.load(), bounce_rays.load(), shadow_rays.load(), skipped.load()};
     ++stats.passes_completed;
     stats.paths += static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
     if (control.progress) control.progress(static_cast<double>(pass + 1) / settings.spp, elapsed());

@@ -48,8 +48,8 @@ class PhotonIntegrator final : public Integrator {
   // One pass's maps (exposed for tests and benchmarks).
   struct PassMaps {
     SampledWavelengths lambda;
-    std::optional<PhotonMap> caustic, global;
-    PhotonTraceStats caustic_stats, global_stats;
+    std::optional<PhotonMap> caustic, global, shadow;
+    PhotonTraceStats caustic_stats, global_stats, shadow_stats;
   };
   PassMaps build_pass(std::uint64_t seed, std::uint64_t pass) const;
   // Radiance arriving along -ray.direction at ray.origin at the pass's wavelengths (lambda may lose its

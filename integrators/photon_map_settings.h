@@ -34,6 +34,11 @@ struct PhotonMapSettings {
   PhotonKernel kernel = PhotonKernel::epanechnikov;
   float cone_k = 1.1f;   // the cone filter's parameter (>= 1)
   int gather_rays = 4;   // final-gather rays per camera sample (or probe sample) at the first diffuse point
+  // The lecture's shadow photons (integrators/shadow_photon_hint.h): a visibility hint that lets next-event
+  // estimation skip shadow rays where nearby photons agree. An approximation, off by default.
+  bool shadow_photons = false;
+  std::uint64_t shadow_photon_count = 50'000;  // emitted per pass
+  int shadow_k = 16;
   int probe_samples = 64;  // probe samples per point and pass (each with its own next-event and gather rays)
   int max_depth = 16;    // scattering events of photons and camera paths
 };

@@ -1,6 +1,7 @@
 #include "integrators/photon_tracer.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -16,7 +17,7 @@ namespace {
 
 // Stream keys: the map kind and the pass select independent streams.
 std::uint64_t map_key(PhotonMapKind kind, std::uint64_t pass) {
-  return mix64((pass << 1) | (kind == PhotonMapKind::caustic ? 1u : 0u)) ^ 0x70686f746f6e73ULL;  // "photons"
+  return mix64((pass << 2) | static_cast<std::uint64_t>(kind)) ^ 0x70686f746f6e73ULL;  // "photons"
 }
 
 // Traces photon `index` and appends what it stores to out; returns the rays cast.
@@ -36,6 +37,24 @@ std::uint64_t trace_one(const Scene& scene, PhotonMapKind kind, std::uint64_t co
   const bool on_surface = glm::dot(le->normal, le->normal) > 0.0f;
   ray.origin = on_surface ? offset_ray_origin(le->origin, le->normal, le->direction) : le->origin;
   std::uint64_t rays = 0;
+  if (kind == PhotonMapKind::shadow) {
+    // Along the straight line from the light: lit at the first surface, shadowed at every later one.
+    constexpr int kMaxShadowHits = 8;
+    for (int k = 0; k <= kMaxShadowHits; ++k) {
+      ++rays;
+      const auto hit = scene.geometry().intersect(ray);
+      if (!hit) break;
+      const Bsdf* bsdf = scene.binding(hit->shape_index).bsdf;
+      if (bsdf && !bsdf->is_specular()) {
+        const glm::vec3 from = -ray.direction;
+        const glm::vec3 n = glm::dot(hit->geometric_normal, from) >= 0.0f ? hit->geometric_normal : -hit->geometric_normal;
+        const SampledSpectrum tag(std::array<float, 4>{static_cast<float>(choice.index), k == 0 ? 1.0f : 0.0f, 0.0f, 0.0f});
+        out.push_back(make_photon(hit->position, from, n, tag));
+      }
+      ray = spawn_ray(*hit, ray.direction);  // on through the surface
+    }
+    return rays;
+  }
   bool specular_chain = true;  // only specular events since the light
   for (int depth = 0; depth < max_depth; ++depth) {
     ++rays;

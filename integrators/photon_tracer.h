@@ -27,7 +27,14 @@
 
 namespace candela {
 
-enum class PhotonMapKind : std::uint8_t { global, caustic };
+//  * shadow map (the lecture's shadow photons, optional): where each photon's
+//    straight line from its light first meets a non-specular surface an
+//    illumination photon, at every later surface along the same line a shadow
+//    photon; their power slots carry no power but the light's index in
+//    Scene::lights() (slot 0) and 1 or 0 for lit or shadowed (slot 1). Next-event
+//    estimation may skip its shadow ray where the nearby photons of the light
+//    agree (integrators/shadow_photon_hint.h).
+enum class PhotonMapKind : std::uint8_t { global, caustic, shadow };
 
 struct PhotonTraceStats {
   std::uint64_t emitted = 0;  // the N every stored power is divided by

@@ -14,9 +14,11 @@ enum class RayKind : std::uint8_t { camera, bounce, shadow };
 
 struct RayCounts {
   std::uint64_t camera = 0, bounce = 0, shadow = 0;
+  // Next-event estimates whose visibility came from a hint (shadow photons) instead of a shadow ray.
+  std::uint64_t shadow_skipped = 0;
   std::uint64_t total() const { return camera + bounce + shadow; }
   RayCounts& operator+=(const RayCounts& o) {
-    camera += o.camera, bounce += o.bounce, shadow += o.shadow;
+    camera += o.camera, bounce += o.bounce, shadow += o.shadow, shadow_skipped += o.shadow_skipped;
     return *this;
   }
 };
