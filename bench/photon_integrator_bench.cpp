@@ -97,6 +97,31 @@ void BM_MirrorProbeTo1PercentPath(benchmark::State& state) { mirror_probe(state,
 BENCHMARK(BM_MirrorProbeTo1PercentPhoton)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_MirrorProbeTo1PercentPath)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
+// One pass of the Cornell box at 128x128 (global map, final gathering), with and without shadow photons: what the
+// shadow rays they save are worth in time on a scene whose shadow rays are cheap.
+void cornell_pass(benchmark::State& state, bool shadow_photons) {
+  const CornellBox& box = cornell_box();
+  PhotonMapSettings s;
+  s.max_depth = kMaxDepth;
+  s.shadow_photons = shadow_photons;
+  const PhotonIntegrator integrator(*box.scene, s, false, true);
+  const auto& c = *box.description.camera;
+  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, 128, 128);
+  RenderSettingsResolved r;
+  r.spp = 1;
+  RenderStats stats;
+  for (auto _ : state) {
+    Film film(128, 128);
+    stats = integrator.render(camera, r, film, {});
+  }
+  state.counters["shadow_rays"] = static_cast<double>(stats.rays.shadow);
+  state.counters["shadow_rays_skipped"] = static_cast<double>(stats.rays.shadow_skipped);
+}
+void BM_CornellPhotonPass(benchmark::State& state) { cornell_pass(state, false); }
+void BM_CornellPhotonPassShadowPhotons(benchmark::State& state) { cornell_pass(state, true); }
+BENCHMARK(BM_CornellPhotonPass)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_CornellPhotonPassShadowPhotons)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
 }  // namespace
 }  // namespace candela::bench
 
