@@ -8,13 +8,13 @@
 #include <numbers>
 #include <sstream>
 #include <tbb/blocked_range2d.h>
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
 #include "geometry/ray_offset.h"
 #include "integrators/probe_estimator.h"
 #include "integrators/probe_points.h"
 #include "integrators/shadow_photon_hint.h"
+#include "integrators/thread_limit.h"
 #include "materials/hemisphere_sampling.h"
 #include "photometry/photometry.h"
 
@@ -35,12 +35,6 @@ SampledWavelengths pass_wavelengths(std::uint64_t seed, std::uint64_t pass) {
   double u = start + static_cast<double>(pass) * 0.6180339887498949;
   u -= std::floor(u);
   return SampledWavelengths::sample(WavelengthStrategy::visible, u);
-}
-
-std::unique_ptr<tbb::global_control> thread_limit(int threads) {
-  if (threads <= 0) return nullptr;
-  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                               static_cast<std::size_t>(threads));
 }
 
 glm::vec3 front_normal(const SurfaceHit& hit, const glm::vec3& toward) {

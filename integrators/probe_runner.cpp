@@ -1,12 +1,12 @@
 #include "integrators/probe_runner.h"
 
 #include "integrators/probe_points.h"
+#include "integrators/thread_limit.h"
 
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <numbers>
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
 namespace candela {
@@ -45,10 +45,7 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
-  std::unique_ptr<tbb::global_control> limit;
-  if (settings.threads > 0)
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  static_cast<std::size_t>(settings.threads));
+  const auto limit = thread_limit(settings.threads);
   ProbeRun run;
   const std::vector<ProbePoint> points = enumerate_probe_points(probes, run);
   const ProbeEstimator estimator(scene, settings.tracer);

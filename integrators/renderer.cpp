@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <tbb/blocked_range2d.h>
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <memory>
 #include <thread>
+
+#include "integrators/thread_limit.h"
 
 namespace candela {
 
@@ -15,10 +16,7 @@ RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, co
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
-  std::unique_ptr<tbb::global_control> limit;
-  if (settings.threads > 0)
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  static_cast<std::size_t>(settings.threads));
+  const auto limit = thread_limit(settings.threads);
   const PathTracer tracer(scene, settings.tracer);
   RenderStats stats;
   stats.spp_requested = settings.spp;
