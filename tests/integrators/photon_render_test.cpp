@@ -1,0 +1,270 @@
+// The photon integrator's images against the path tracer's on the Cornell box
+// (scenes/cornell-box.json at 48x48), region by region.
+//
+// Error bars. The path tracer's pixels are independent, so a region mean's
+// variance is the sum of its pixels' variances over N^2. The photon
+// integrator's pixels of one pass share one photon map (and one set of
+// wavelengths), so their errors are correlated and per-pixel standard errors
+// would understate a region's: each pass is rendered into its own film (one
+// sample per pixel, its own seed), and a region's standard error is the
+// spread of its per-pass means over the independent passes.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "integrators/integrator_plan.h"
+#include "integrators/photon_integrator.h"
+#include "integrators/running_statistics.h"
+#include "photometry/photometric_constants.h"
+#include "scenes/scene_loader.h"
+#include "spectral/cie_observer.h"
+#include "spectral/spectral_integration.h"
+
+namespace candela {
+namespace {
+
+constexpr int kSize = 32;
+constexpr int kBlock = kSize / 4;
+
+struct Cornell {
+  SceneDescription description;
+  std::unique_ptr<Scene> scene;
+  PerspectiveCamera camera;
+};
+
+Cornell load_cornell() {
+  SceneDescription d = load_scene_file(std::string(CANDELA_SOURCE_DIR) + "/scenes/cornell-box.json");
+  auto scene = Scene::build(d);
+  const auto& c = *d.camera;
+  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, kSize, kSize);
+  return {std::move(d), std::move(scene), camera};
+}
+
+IntegratorSettings photon_settings(const SceneDescription& d) {
+  IntegratorSettings s;
+  s.kind = IntegratorKind::photon;
+  s.photon.max_depth = d.render.max_depth;
+  return s;
+}
+
+RenderSettingsResolved render_settings(int spp, std::uint64_t seed, int threads = 0) {
+  RenderSettingsResolved s;
+  s.spp = spp;
+  s.seed = seed;
+  s.threads = threads;
+  return s;
+}
+
+double y_of(const Film& f, int x, int y) {
+  double v[3];
+  f.xyz(x, y, v);
+  return v[1];
+}
+
+struct Region {
+  std::string name;
+  std::vector<int> pixels;  // y * kSize + x
+};
+
+// A 4x4 grid of 12x12-pixel blocks, and the pixels whose centre ray first hits each surface of the box.
+std::vector<Region> regions(const Cornell& c) {
+  std::vector<Region> r;
+  for (int by = 0; by < 4; ++by)
+    for (int bx = 0; bx < 4; ++bx) {
+      Region g{"block " + std::to_string(bx) + "," + std::to_string(by), {}};
+      for (int y = kBlock * by; y < kBlock * (by + 1); ++y)
+        for (int x = kBlock * bx; x < kBlock * (bx + 1); ++x) g.pixels.push_back(y * kSize + x);
+      r.push_back(std::move(g));
+    }
+  // Shape order of the scene file: floor, ceiling, back wall, right (red), left (green), short block, tall block.
+  const char* names[] = {"floor", "ceiling", "back wall", "red wall", "green wall", "short block", "tall block"};
+  std::vector<Region> surfaces;
+  for (const char* n : names) surfaces.push_back({n, {}});
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const CameraRay cr = c.camera.generate_ray({static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f});
+      Ray ray;
+      ray.origin = cr.origin;
+      ray.direction = cr.direction;
+      const auto hit = c.scene->geometry().intersect(ray);
+      if (hit && hit->shape_index < surfaces.size()) surfaces[hit->shape_index].pixels.push_back(y * kSize + x);
+    }
+  for (auto& s : surfaces) r.push_back(std::move(s));
+  return r;
+}
+
+double region_mean(const Film& f, const Region& r) {
+  double sum = 0.0;
+  for (int p : r.pixels) sum += y_of(f, p % kSize, p / kSize);
+  return sum / static_cast<double>(r.pixels.size());
+}
+
+double region_standard_error(const Film& f, const Region& r) {
+  double var = 0.0;
+  for (int p : r.pixels) {
+    const double s = f.y_standard_error(p % kSize, p / kSize);
+    var += s * s;
+  }
+  return std::sqrt(var) / static_cast<double>(r.pixels.size());
+}
+
+// Regions: the 4x4 blocks, the surfaces, the whole image. Tolerance 4 combined standard errors plus a bias
+// allowance that is one-sided, as the bias is:
+//  * Photon lower by up to 6.5 %. The density estimate's disk (k = 50 of ~150k stored photons per pass: r about
+//    1.4 cm, under the 2.4 cm cap) reaches past the edge of a wall, where no photons are, so within about r of
+//    every edge and corner the global map reads low (down to about half at the edge); the normal test keeps the
+//    adjacent wall's photons out, so nothing reads high. Through final gathering that deficit enters the indirect
+//    part of every pixel: about (edge band area / area) x (mean deficit) x (indirect fraction), ~1 %, and more
+//    where the gather points lie near edges. Measured with 768 passes against 8192 spp (all 23 regions lower;
+//    relative difference, sigma in brackets): blocks -0.4 .. -2.5 % (-0.5 .. -6 sigma), the dark block beside
+//    the short box's base -4.4 % (-4.9 sigma, sigma 0.9 %), ceiling -3.3 % (-1.5 sigma), back wall -0.80 %,
+//    floor -1.22 %, green wall -1.19 %, red wall -0.04 %, blocks -1.74 % and -2.00 %. The allowance is the
+//    largest, 4.4 %, plus 2.5 of its standard errors: 6.5 %.
+//  * Photon higher by up to 1 %: the camera path's gather point adds its own bounces to the photons' (up to
+//    max_depth 16 each), the path tracer stops at 16; the light beyond 16 bounces is below rho^16 ~ 0.3 % here.
+//    The rest covers the precision of the measurement above (0.2 .. 0.5 % per region).
+// At 64 passes the surfaces' tolerances are 5 .. 30 %: missing indirect light (a third of most regions, more in
+// the shadows) or a global map off by a factor of 2 fails; the printed table shows what each region allows.
+TEST(PhotonRender, CornellBoxRegionsAgreeWithThePathTracer) {
+  const Cornell c = load_cornell();
+  auto all = regions(c);
+  {
+    Region whole{"whole image", {}};
+    for (int p = 0; p < kSize * kSize; ++p) whole.pixels.push_back(p);
+    all.push_back(std::move(whole));
+  }
+  for (const auto& r : all) ASSERT_GT(r.pixels.size(), 40u) << r.name;
+  // The path tracer: pixels independent.
+  IntegratorSettings path_settings;
+  path_settings.kind = IntegratorKind::path;
+  path_settings.path.max_depth = c.description.render.max_depth;
+  const auto path = make_integrator(*c.scene, path_settings, plan_integrator(*c.scene, path_settings));
+  ASSERT_EQ(path->name(), "path");
+  Film path_film(kSize, kSize);
+  path->render(c.camera, render_settings(512, 11), path_film, {});
+  // The photon integrator: one film per pass, each with its own seed.
+  const IntegratorSettings ps = photon_settings(c.description);
+  const auto photon = make_integrator(*c.scene, ps, plan_integrator(*c.scene, ps));
+  ASSERT_EQ(photon->name(), "photon");
+  constexpr int kPasses = 64;
+  std::vector<RunningStatistics> over_passes(all.size());
+  for (int pass = 0; pass < kPasses; ++pass) {
+    Film f(kSize, kSize);
+    photon->render(c.camera, render_settings(1, 100 + pass), f, {});
+    for (std::size_t i = 0; i < all.size(); ++i) over_passes[i].add(region_mean(f, all[i]));
+  }
+  constexpr double kLowAllowance = 0.065, kHighAllowance = 0.01;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const double p = region_mean(path_film, all[i]), sp = region_standard_error(path_film, all[i]);
+    const double q = over_passes[i].mean(), sq = over_passes[i].standard_error();
+    ASSERT_GT(sp, 0.0) << all[i].name;
+    ASSERT_GT(sq, 0.0) << all[i].name;
+    const double sigma = std::sqrt(sp * sp + sq * sq);
+    const double low = 4.0 * sigma + kLowAllowance * p, high = 4.0 * sigma + kHighAllowance * p;
+    std::printf("%-12s %4zu px  path %9.4f +- %7.4f  photon %9.4f +- %7.4f  diff %+6.2f sigma %+6.2f %%  allowed "
+                "-%.1f %% .. +%.1f %%\n",
+                all[i].name.c_str(), all[i].pixels.size(), p, sp, q, sq, (q - p) / sigma, 100.0 * (q - p) / p,
+                100.0 * low / p, 100.0 * high / p);
+    EXPECT_GT(q, p - low) << all[i].name << ": photon " << q << " vs path " << p;
+    EXPECT_LT(q, p + high) << all[i].name << ": photon " << q << " vs path " << p;
+  }
+}
+
+// (a) The spectral layer of a photon render integrates to its own Y. A sample at wavelength l adds w to Y via
+// y-bar(l) and w / step to its bin; the bins sum to w K_m times the mean of y-bar over the bin. So per pixel
+// |K_m sum_b S_b integral_b y-bar - Y| <= K_m sum_b S_b step (max_b y-bar - min_b y-bar), the bound checked
+// (plus float rounding); the bound itself is below 5 % of Y with 1 nm bins (measured: worst 3.7 %, the worst actual
+// difference 1.0 %), so a spectral layer off by a factor or by a few bins fails.
+TEST(PhotonRender, SpectralLayerIntegratesToY) {
+  const Cornell c = load_cornell();
+  const IntegratorSettings ps = photon_settings(c.description);
+  const auto photon = make_integrator(*c.scene, ps, plan_integrator(*c.scene, ps));
+  const SpectralBinning bins(360.0, 830.0, 1.0);
+  Film f(kSize, kSize, bins);
+  photon->render(c.camera, render_settings(3, 21), f, {});
+  std::vector<double> ybar_integral, ybar_range;
+  for (std::size_t b = 0; b < bins.bin_count(); ++b) {
+    const double lo = bins.lower_edge_nm(b), hi = bins.upper_edge_nm(b);
+    ybar_integral.push_back(integrate(cie_y_bar(), lo, hi));
+    double mn = 1e300, mx = -1e300;
+    for (int i = 0; i <= 100; ++i) {
+      const double v = cie_y_bar()(lo + (hi - lo) * i / 100.0);
+      mn = std::min(mn, v), mx = std::max(mx, v);
+    }
+    ybar_range.push_back(mx - mn);
+  }
+  double worst = 0.0, worst_bound = 0.0;
+  int lit = 0, outside = 0, loose = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      double sum = 0.0, bound = 0.0;
+      for (std::size_t b = 0; b < bins.bin_count(); ++b) {
+        const double s = f.spectral(x, y, b);
+        ASSERT_GE(s, 0.0);
+        sum += kKm * s * ybar_integral[b];
+        bound += kKm * s * bins.step_nm() * ybar_range[b];
+      }
+      const double Y = y_of(f, x, y);
+      if (Y <= 0.0) continue;
+      ++lit;
+      worst = std::max(worst, std::abs(sum - Y) / Y), worst_bound = std::max(worst_bound, bound / Y);
+      outside += std::abs(sum - Y) > bound + 1e-5 * Y;
+      loose += bound > 0.05 * Y;
+    }
+  std::printf("spectral sum against Y: worst relative difference %.3g, worst bound %.3g (%d lit pixels)\n", worst,
+              worst_bound, lit);
+  EXPECT_EQ(outside, 0) << "pixels whose spectral sum misses Y by more than the binning bound";
+  EXPECT_EQ(loose, 0) << "pixels whose binning bound exceeds 5 % of Y";
+  EXPECT_GT(lit, kSize * kSize / 2);
+}
+
+// (b) The photon image is a function of the seed alone: 1 and 2 threads give the same bits; another seed differs.
+TEST(PhotonRender, DeterministicWhateverTheThreadCount) {
+  const Cornell c = load_cornell();
+  const IntegratorSettings ps = photon_settings(c.description);
+  const auto photon = make_integrator(*c.scene, ps, plan_integrator(*c.scene, ps));
+  Film a(kSize, kSize), b(kSize, kSize), d(kSize, kSize);
+  photon->render(c.camera, render_settings(2, 7, 1), a, {});
+  photon->render(c.camera, render_settings(2, 7, 2), b, {});
+  photon->render(c.camera, render_settings(2, 8, 2), d, {});
+  int differ = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      ASSERT_EQ(y_of(a, x, y), y_of(b, x, y)) << x << "," << y;
+      differ += y_of(a, x, y) != y_of(d, x, y);
+    }
+  EXPECT_GT(differ, kSize * kSize / 2);
+}
+
+// (c) The default plan for the Cornell box: auto takes the path tracer; photon leaves the caustic map out (no
+// specular surface) and builds the global map, and reports only the global map's parameters.
+TEST(PhotonRender, CornellBoxPlan) {
+  const Cornell c = load_cornell();
+  IntegratorSettings automatic;
+  automatic.photon.max_depth = c.description.render.max_depth;
+  EXPECT_EQ(plan_integrator(*c.scene, automatic).kind, IntegratorKind::path);
+  const IntegratorSettings ps = photon_settings(c.description);
+  const IntegratorPlan plan = plan_integrator(*c.scene, ps);
+  EXPECT_EQ(plan.kind, IntegratorKind::photon);
+  EXPECT_FALSE(plan.caustic_map);
+  EXPECT_NE(plan.caustic_reason.find("no specular"), std::string::npos) << plan.caustic_reason;
+  EXPECT_TRUE(plan.global_map) << plan.global_reason;
+  const auto photon = make_integrator(*c.scene, ps, plan);
+  bool global_photons = false, caustic_photons = false;
+  for (const auto& p : photon->parameters()) {
+    global_photons |= p.name == "global_photons_per_pass" && p.value == "50000";
+    caustic_photons |= p.name != "caustic_map" && p.name.find("caustic") != std::string::npos;
+    if (p.name == "caustic_map") EXPECT_EQ(p.value, "no");
+    if (p.name == "global_map") EXPECT_EQ(p.value, "yes");
+  }
+  EXPECT_TRUE(global_photons);
+  EXPECT_FALSE(caustic_photons);
+}
+
+}  // namespace
+}  // namespace candela
