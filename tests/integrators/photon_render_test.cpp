@@ -128,8 +128,9 @@ double region_standard_error(const Film& f, const Region& r) {
 //  * Photon higher by up to 1 %: the camera path's gather point adds its own bounces to the photons' (up to
 //    max_depth 16 each), the path tracer stops at 16; the light beyond 16 bounces is below rho^16 ~ 0.3 % here.
 //    The rest covers the precision of the measurement above (0.2 .. 0.5 % per region).
-// At 64 passes the surfaces' tolerances are 5 .. 30 %: missing indirect light (a third of most regions, more in
-// the shadows) or a global map off by a factor of 2 fails; the printed table shows what each region allows.
+// At 64 passes the tolerances are -9 .. -20 % and +4 .. +15 % (the ceiling, next to the light's edge, -36 / +31 %;
+// the whole image -11.6 / +6.1 %): missing indirect light (a third of most regions, more in the shadows) or a
+// global map off by a factor of 2 fails; the printed table shows what each region allows.
 TEST(PhotonRender, CornellBoxRegionsAgreeWithThePathTracer) {
   const Cornell c = load_cornell();
   auto all = regions(c);
