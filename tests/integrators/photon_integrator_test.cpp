@@ -1,7 +1,6 @@
 // The photon integrator on analytic cases: light that the path tracer cannot
 // sample (a delta light seen through a mirror, through a glass slab) against
-// exact values, and diffuse interreflection (the integrating sphere) through
-// the global map. Each tolerance is 4 standard errors of the estimate (over
+// exact values. Each tolerance is 4 standard errors of the estimate (over
 // independent passes) plus the density estimate's bias, derived per case.
 
 #include <gtest/gtest.h>
@@ -18,7 +17,6 @@
 namespace candela {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 struct Measured {
   ProbeRun run;
@@ -112,27 +110,8 @@ TEST(PhotonIntegrator, PointLightThroughAGlassSlab) {
             4.0 * m.run.probes[0].points[0].photopic.standard_error());
 }
 
-// 3. The integrating sphere through the global map: E = Phi / (4 pi R^2 (1 - rho)) on the wall; direct light by
-//    next-event estimation, the rest by gathering into the global map. On a sphere the area within chord distance r
-//    of a point is exactly pi r^2 (Archimedes), so the k-nearest estimate of the uniform density is unbiased.
-TEST(PhotonIntegrator, IntegratingSphereThroughTheGlobalMap) {
-  for (double rho : {0.5, 0.9}) {
-    char json[1024];
-    std::snprintf(json, sizeof json, R"({
-      "render": {"max_depth": 100000},
-      "materials": {"wall": {"type": "lambert", "reflectance": %g}},
-      "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "wall"}],
-      "lights": [{"type": "point", "position": [0, 0, 0], "spectrum": "D65", "flux": 1000}],
-      "probes": [{"name": "wall", "type": "illuminance", "position": [0, -1, 0], "normal": [0, 1, 0]}]
-    })", rho);
-    PhotonMapSettings s;
-    s.global_photons = 20'000;
-    const Measured m = measure_photon(json, s, 16);
-    EXPECT_TRUE(m.plan.global_map);
-    EXPECT_FALSE(m.plan.caustic_map);
-    check(m.run, 0, 1000.0 / (4 * kPi * (1 - rho)), 0.0, rho > 0.6 ? "sphere rho 0.9 (global map)" : "sphere rho 0.5 (global map)");
-  }
-}
+// The integrating sphere through the global map runs with every other analytic probe case in
+// probe_analytic_more_test.cpp (instantiated for both integrators).
 
 }  // namespace
 }  // namespace candela
