@@ -59,8 +59,16 @@ std::uint64_t trace_one(const Scene& scene, PhotonMapKind kind, std::uint64_t co
     const float u_lobe = stream.next_1d();
     const glm::vec2 u = stream.next_2d();
     const float u_roulette = stream.next_1d();
+    const bool was_hero_only = lambda.secondary_terminated();
     const auto bs = bsdf->sample_importance(wo, u_lobe, u, lambda);
     if (!bs || !(bs->pdf > 0.0f)) break;
+    if (!was_hero_only && lambda.secondary_terminated()) {
+      // A dispersive event: the photon goes on at the hero's wavelength only, and its power there stands for
+      // all four samples (Photon::hero_only): the companions' light did not go this way.
+      SampledSpectrum hero(0.0f);
+      hero[0] = beta[0] * static_cast<float>(SampledSpectrum::kSize);
+      beta = hero;
+    }
     const glm::vec3 wi = glm::normalize(frame.to_world(bs->wi));
     const SampledSpectrum scattered =
         beta * particle_scattering_weight(*bs, from, wi, hit->geometric_normal, hit->shading_normal);

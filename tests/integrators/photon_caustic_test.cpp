@@ -240,3 +240,41 @@ TEST(PhotonCaustic, PrismBandsLieWhereSnellsLawPutsThem) {
 
 }  // namespace
 }  // namespace candela
+
+namespace candela {
+namespace {
+
+// A photon that passed a dispersive event stands for its hero wavelength only (Photon::hero_only): its power[0]
+// carries the factor 4 (kSpectrumSamples) of SampledWavelengths::terminate_secondary and its other samples are 0,
+// so that the density estimate, whatever the query's wavelengths, puts the companions' light nowhere. Here the
+// pass's wavelengths are 450, 550, 650 and 750 nm and the beam is the 550 nm line: a photon refracted at the
+// hero's (450 nm) index must not carry the 550 nm line's power to the 450 nm band.
+TEST(PhotonCaustic, DispersedPhotonsCarryOnlyTheHeroWavelength) {
+  const Traced hero450 = trace(550.0, 450.0, 100.0);
+  const Traced hero550 = trace(550.0, 550.0, 50.0);
+  // The 550 nm line's spectral power at its centre: 1 W times a unit-integral Gaussian of FWHM 4 nm, W/nm.
+  const double sigma = 4.0 / (2.0 * std::sqrt(2.0 * std::log(2.0)));
+  const double peak = 1.0 / (sigma * std::sqrt(2.0 * kPi));
+  ASSERT_FALSE(hero550.photons.empty());
+  // At 450 nm the line (25 sigma away) emits nothing: the 450 nm band is dark, in every sample (photons of zero
+  // power need not be stored at all).
+  double stored450 = 0.0;
+  for (const Photon& p : hero450.photons) {
+    EXPECT_TRUE(p.hero_only());
+    for (int i = 0; i < kSpectrumSamples; ++i) stored450 += p.power[i];
+  }
+  std::printf("hero 450 nm: %zu photons stored, total power %g W/nm\n", hero450.photons.size(), stored450);
+  EXPECT_EQ(stored450, 0.0);
+  // With the hero on the line, each photon refracted twice (weight 1 per event, no roulette loss) carries
+  // 4 times its emitted share P g(550) / N.
+  std::printf("hero 550 nm photon power %.6g W/nm, 4 P g(550) / N = %.6g\n", hero550.photons[0].power[0],
+              4.0 * peak / kPhotons);
+  for (const Photon& p : hero550.photons) {
+    ASSERT_TRUE(p.hero_only());
+    for (int i = 1; i < kSpectrumSamples; ++i) ASSERT_EQ(p.power[i], 0.0f) << "companion " << i;
+    ASSERT_NEAR(p.power[0], 4.0 * peak / kPhotons, 1e-3 * 4.0 * peak / kPhotons);
+  }
+}
+
+}  // namespace
+}  // namespace candela
