@@ -247,7 +247,7 @@ void add_measure_command(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<MeasureOptions>();
   CLI::App* cmd = app.add_subcommand("measure", "Estimate every probe of a scene: lux and cd/m2 with standard errors");
   cmd->add_option("scene", opt->scene, "Scene file (JSON) with \"probes\"")->required();
-  cmd->add_option("--samples", opt->samples, "Samples per probe point (default 16384; with --rel-error a minimum)")
+  cmd->add_option("--samples", opt->samples, "Samples per probe point (default 16384; with --rel-error a minimum); photon: passes (default 16, 4 with --rel-error)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--rel-error", opt->rel_error, "Continue until every standard error is below this fraction of its value")
       ->check(CLI::Range(1e-9, 1.0));

@@ -175,7 +175,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("scene", opt->scene, "Scene file (JSON); default: the built-in Cornell box");
   cmd->add_option("-o,--output", opt->output, "Output EXR (32-bit float: X Y Z, R G B, stderr.Y, spectral S0.*)")
       ->capture_default_str();
-  cmd->add_option("--spp", opt->spp, "Samples per pixel (overrides the scene)")->check(CLI::PositiveNumber);
+  cmd->add_option("--spp", opt->spp, "Samples per pixel (overrides the scene); photon: passes, each with its own photon maps")->check(CLI::PositiveNumber);
   cmd->add_option("--time", opt->time_s, "Stop after this many seconds, keeping the samples so far")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--threads", opt->threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
