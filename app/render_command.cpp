@@ -124,7 +124,8 @@ int run(const RenderOptions& opt) {
   meta.integrator = integrator->name();
   for (const auto& p : integrator->parameters()) meta.extra["candela.integrator." + p.name] = p.value;
   meta.extra["candela.integratorReason"] = plan.reason;
-  meta.extra["candela.stderrMeaning"] = integrator->error_meaning();
+  meta.extra["candela.stderrMeaning"] =
+      integrator->error_meaning() + (film.has_splats() ? "; splatted light is not included" : "");
   for (std::size_t i = 0; i < image_warnings.size(); ++i)
     meta.extra["candela.warning" + std::to_string(i)] = image_warnings[i];
   meta.render_time_seconds = stats.seconds;

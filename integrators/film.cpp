@@ -1,5 +1,6 @@
 #include "integrators/film.h"
 
+#include <atomic>
 #include <cmath>
 
 #include "photometry/photometric_constants.h"
@@ -10,6 +11,27 @@ namespace candela {
 Film::Film(int width, int height, std::optional<SpectralBinning> bins)
     : width_(width), height_(height), bins_(std::move(bins)), pixels_(static_cast<std::size_t>(width) * height) {
   if (bins_) spectral_.assign(pixels_.size() * bins_->bin_count(), 0.0);
+  // Splat buffers exist from the start (zero), so that splatting threads never resize them.
+  splat_xyz_.assign(pixels_.size() * 3, 0.0);
+  if (bins_) splat_spectral_.assign(spectral_.size(), 0.0);
+}
+
+void Film::add_splat(int x, int y, const SampledSpectrum& radiance, const SampledWavelengths& lambda) {
+  const SampledXyzBar bar = sample_xyz_bar(lambda);
+  const std::size_t nb = bins_ ? bins_->bin_count() : 0;
+  double xyz[3] = {0, 0, 0};
+  for (int i = 0; i < SampledSpectrum::kSize; ++i) {
+    const double pdf = lambda.pdf(i);
+    if (pdf == 0.0) continue;
+    double w = static_cast<double>(radiance[i]) / (pdf * SampledSpectrum::kSize);
+    if (!std::isfinite(w)) w = 0.0;
+    xyz[0] += bar.x[i] * w, xyz[1] += bar.y[i] * w, xyz[2] += bar.z[i] * w;
+    if (nb > 0)
+      if (const auto b = bins_->bin_of(lambda[i]))
+        std::atomic_ref<double>(splat_spectral_[index(x, y) * nb + *b]).fetch_add(w / bins_->step_nm());
+  }
+  for (int c = 0; c < 3; ++c) std::atomic_ref<double>(splat_xyz_[index(x, y) * 3 + c]).fetch_add(kKm * xyz[c]);
+  std::atomic_ref<bool>(has_splats_).store(true, std::memory_order_relaxed);
 }
 
 void Film::add_sample(int x, int y, const SampledSpectrum& radiance, const SampledWavelengths& lambda) {
@@ -34,7 +56,8 @@ void Film::add_sample(int x, int y, const SampledSpectrum& radiance, const Sampl
 
 void Film::xyz(int x, int y, double out[3]) const {
   const Pixel& p = pixels_[index(x, y)];
-  for (int c = 0; c < 3; ++c) out[c] = p.n ? p.sum[c] / static_cast<double>(p.n) : 0.0;
+  for (int c = 0; c < 3; ++c)
+    out[c] = (p.n ? p.sum[c] / static_cast<double>(p.n) : 0.0) + splat_scale_ * splat_xyz_[index(x, y) * 3 + c];
 }
 
 double Film::y_standard_error(int x, int y) const {
@@ -47,8 +70,9 @@ double Film::y_standard_error(int x, int y) const {
 
 double Film::spectral(int x, int y, std::size_t b) const {
   const Pixel& p = pixels_[index(x, y)];
-  if (!bins_ || !p.n) return 0.0;
-  return spectral_[index(x, y) * bins_->bin_count() + b] / static_cast<double>(p.n);
+  if (!bins_) return 0.0;
+  const std::size_t i = index(x, y) * bins_->bin_count() + b;
+  return (p.n ? spectral_[i] / static_cast<double>(p.n) : 0.0) + splat_scale_ * splat_spectral_[i];
 }
 
 XyzImage Film::to_image() const {

@@ -1,10 +1,19 @@
 #pragma once
-// Accumulates path samples per pixel: XYZ in absolute units (Y in cd/m^2,
-// X and Z on the same K_m scale), the variance of Y (for error bars), and
+// Accumulates estimates per pixel: XYZ in absolute units (Y in cd/m^2, X and
+// Z on the same K_m scale), the variance of Y (for error bars), and
 // optionally spectral radiance binned over wavelength. Box pixel filter: a
-// pixel's value is the mean of its samples. Sums are in double.
+// pixel's value is the mean of its samples, each of which is an independent
+// estimate: one path, or one pass of a pass-based integrator (a photon-map
+// pass). Sums are in double.
 //
-// Thread safety: each pixel is written by one thread at a time (tiles).
+// Splats: contributions that land on a pixel from elsewhere (a light path
+// connected to the camera), accumulated apart and added to the pixel's value
+// times the splat scale (the estimator's normalisation, e.g. 1 / the number of
+// light paths). They carry no per-pixel variance: where an image has splats,
+// stderr.Y covers its per-pixel samples only (has_splats() tells).
+//
+// Thread safety: each pixel's samples are added by one thread at a time
+// (tiles); splats may come from any thread to any pixel (atomic additions).
 
 #include <cstdint>
 #include <optional>
@@ -21,8 +30,13 @@ class Film {
  public:
   Film(int width, int height, std::optional<SpectralBinning> bins = std::nullopt);
 
-  // One path's radiance at its wavelengths, W m^-2 sr^-1 nm^-1.
+  // One independent estimate of the pixel's radiance at its wavelengths, W m^-2 sr^-1 nm^-1.
   void add_sample(int x, int y, const SampledSpectrum& radiance, const SampledWavelengths& lambda);
+
+  // A splat of radiance at its wavelengths onto pixel (x, y), W m^-2 sr^-1 nm^-1 before the splat scale.
+  void add_splat(int x, int y, const SampledSpectrum& radiance, const SampledWavelengths& lambda);
+  void set_splat_scale(double scale) { splat_scale_ = scale; }
+  bool has_splats() const { return has_splats_; }
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -51,6 +65,9 @@ class Film {
   std::optional<SpectralBinning> bins_;
   std::vector<Pixel> pixels_;
   std::vector<double> spectral_;  // bins per pixel
+  std::vector<double> splat_xyz_, splat_spectral_;  // allocated by the first splat's pixel count; added atomically
+  double splat_scale_ = 1.0;
+  bool has_splats_ = false;
 };
 
 }  // namespace candela
