@@ -41,23 +41,20 @@ void for_each_weighted(const PhotonMap& map, int k, float max_radius, const glm:
   }
 }
 
-// The photon's power at the query's wavelengths: a hero-only photon (after a
-// dispersive event) stands for all four samples with its hero power; when the
-// query's path kept only its hero too, that factor is counted once, by the path.
-SampledSpectrum power_for(const Photon& ph, const SampledWavelengths& lambda) {
+}  // namespace
+
+SampledSpectrum photon_power_at(const Photon& ph, const SampledWavelengths& lambda) {
   SampledSpectrum s = ph.power_spectrum();
   if (ph.hero_only() && lambda.secondary_terminated()) s /= static_cast<float>(SampledSpectrum::kSize);
   return s;
 }
-
-}  // namespace
 
 SampledSpectrum photon_radiance(const PhotonMap& map, const ShadingPoint& point, const glm::vec3& n,
                                 const SampledWavelengths& lambda, std::vector<PhotonNeighbour>& scratch) {
   SampledSpectrum L(0.0f);
   for_each_weighted(map, map.k, map.max_radius, point.hit->position, n, scratch, [&](const Photon& ph, float w) {
     const glm::vec3 wi = point.frame.to_local(ph.incoming());
-    L += point.bsdf->eval(point.wo, wi, lambda) * power_for(ph, lambda) * w;
+    L += point.bsdf->eval(point.wo, wi, lambda) * photon_power_at(ph, lambda) * w;
   });
   return L;
 }
@@ -67,7 +64,7 @@ SampledSpectrum photon_irradiance(const PhotonMap& map, const glm::vec3& p, cons
                                   float max_radius) {
   SampledSpectrum E(0.0f);
   for_each_weighted(map, k > 0 ? k : map.k, max_radius > 0.0f ? max_radius : map.max_radius, p, n, scratch, [&](const Photon& ph, float w) {
-    if (glm::dot(ph.incoming(), n) > 0.0f) E += power_for(ph, lambda) * w;
+    if (glm::dot(ph.incoming(), n) > 0.0f) E += photon_power_at(ph, lambda) * w;
   });
   return E;
 }

@@ -30,6 +30,11 @@ struct PhotonMap {
   float cone_k = 1.1f;
 };
 
+// A photon's power at a query's wavelengths: a hero-only photon (after a dispersive event) stands for all four
+// samples with its hero power; when the query's own path kept only its hero too, that factor is counted once,
+// by the path.
+SampledSpectrum photon_power_at(const Photon& photon, const SampledWavelengths& lambda);
+
 // Reflected radiance toward point.wo (W m^-2 sr^-1 nm^-1 at lambda), with the
 // front normal n (geometric, on wo's side). scratch is reused between calls.
 SampledSpectrum photon_radiance(const PhotonMap& map, const ShadingPoint& point, const glm::vec3& n,

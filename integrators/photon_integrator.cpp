@@ -12,6 +12,7 @@
 
 #include "geometry/ray_offset.h"
 #include "integrators/probe_estimator.h"
+#include "integrators/pass_wavelengths.h"
 #include "integrators/probe_points.h"
 #include "integrators/shadow_photon_hint.h"
 #include "integrators/thread_limit.h"
@@ -27,14 +28,6 @@ std::string number(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
-}
-
-// The pass's hero wavelength, stratified over passes (the R1 sequence from a seed-dependent start).
-SampledWavelengths pass_wavelengths(std::uint64_t seed, std::uint64_t pass) {
-  const double start = static_cast<double>(mix64(seed ^ 0x7761766573ULL) >> 11) * 0x1.0p-53;
-  double u = start + static_cast<double>(pass) * 0.6180339887498949;
-  u -= std::floor(u);
-  return SampledWavelengths::sample(WavelengthStrategy::visible, u);
 }
 
 glm::vec3 front_normal(const SurfaceHit& hit, const glm::vec3& toward) {
@@ -236,17 +229,6 @@ RenderStats PhotonIntegrator::render(const PerspectiveCamera& camera, const Rend
 namespace candela {
 namespace {
 
-// True if p lies on a surface facing n: a short ray from just above p back along -n finds one at p.
-bool on_surface(const Scene& scene, const glm::vec3& p, const glm::vec3& n) {
-  const float e = 16.0f * probe_position_error(p, scene.coordinate_magnitude());
-  Ray ray;
-  ray.origin = p + n * e;
-  ray.direction = -n;
-  ray.tmax = 2.0f * e;
-  const auto hit = scene.geometry().intersect(ray);
-  return hit && std::abs(glm::dot(hit->geometric_normal, n)) > 0.99f;
-}
-
 }  // namespace
 
 ProbeRun PhotonIntegrator::measure(const std::vector<ProbeDescription>& probes, const ProbeRunSettings& settings) const {
@@ -257,7 +239,7 @@ ProbeRun PhotonIntegrator::measure(const std::vector<ProbeDescription>& probes, 
   const std::vector<ProbePoint> points = enumerate_probe_points(probes, run);
   std::vector<char> surface(points.size(), 0);
   for (std::size_t k = 0; k < points.size(); ++k)
-    surface[k] = !points[k].luminance && on_surface(scene_, points[k].position, points[k].normal);
+    surface[k] = !points[k].luminance && probe_on_surface(scene_, points[k].position, points[k].normal);
   if (caustic_map_)
     for (std::size_t k = 0; k < points.size(); ++k)
       if (!points[k].luminance && !surface[k]) {

@@ -66,7 +66,8 @@ std::uint64_t trace_one(const Scene& scene, PhotonMapKind kind, std::uint64_t co
     const glm::vec3 from = -ray.direction;  // toward where the photon came from
     const glm::vec3 wo = frame.to_local(from);
     if (!bsdf->is_specular()) {
-      const bool store = kind == PhotonMapKind::global || (specular_chain && depth > 0);
+      const bool store = kind == PhotonMapKind::global || (kind == PhotonMapKind::indirect && depth > 0) ||
+                         (specular_chain && depth > 0);
       if (store) {
         // The surface normal on the side the photon arrived from.
         const glm::vec3 n = glm::dot(hit->geometric_normal, from) >= 0.0f ? hit->geometric_normal : -hit->geometric_normal;
@@ -102,13 +103,36 @@ std::uint64_t trace_one(const Scene& scene, PhotonMapKind kind, std::uint64_t co
   return rays;
 }
 
+constexpr std::uint64_t kBlock = 4096;
+
 }  // namespace
+
+void for_each_photon_block(const Scene& scene, PhotonMapKind kind, std::uint64_t count, int max_depth,
+                           const SampledWavelengths& lambda, std::uint64_t seed, std::uint64_t pass,
+                           const std::function<void(std::span<const Photon>)>& consume, PhotonTraceStats& stats) {
+  const std::uint64_t blocks = (count + kBlock - 1) / kBlock;
+  std::atomic<std::uint64_t> rays{0}, stored{0};
+  const std::uint64_t key = map_key(kind, pass);
+  tbb::parallel_for(std::uint64_t{0}, blocks, [&](std::uint64_t b) {
+    std::vector<Photon> part;
+    std::uint64_t r = 0;
+    for (std::uint64_t i = b * kBlock; i < std::min(count, (b + 1) * kBlock); ++i) {
+      SampleStream stream(seed, key, i);
+      r += trace_one(scene, kind, count, max_depth, lambda, stream, part);
+    }
+    consume(part);
+    rays.fetch_add(r, std::memory_order_relaxed);
+    stored.fetch_add(part.size(), std::memory_order_relaxed);
+  });
+  stats.emitted += count;
+  stats.stored += stored.load();
+  stats.rays += rays.load();
+}
 
 std::vector<Photon> trace_photons(const Scene& scene, PhotonMapKind kind, std::uint64_t count, int max_depth,
                                   const SampledWavelengths& lambda, std::uint64_t seed, std::uint64_t pass,
                                   PhotonTraceStats& stats) {
   // Blocks of photons traced in parallel, concatenated in block order.
-  constexpr std::uint64_t kBlock = 4096;
   const std::uint64_t blocks = (count + kBlock - 1) / kBlock;
   std::vector<std::vector<Photon>> parts(blocks);
   std::atomic<std::uint64_t> rays{0};

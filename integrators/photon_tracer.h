@@ -19,6 +19,8 @@
 // map depends only on the seed, the pass, the map and i.
 
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <vector>
 
 #include "integrators/photon.h"
@@ -34,7 +36,10 @@ namespace candela {
 //    Scene::lights() (slot 0) and 1 or 0 for lit or shadowed (slot 1). Next-event
 //    estimation may skip its shadow ray where the nearby photons of the light
 //    agree (integrators/shadow_photon_hint.h).
-enum class PhotonMapKind : std::uint8_t { global, caustic, shadow };
+//  * indirect (progressive photon mapping): every hit on a non-specular surface
+//    after at least one scattering event, that is all light but the direct,
+//    which next-event estimation takes.
+enum class PhotonMapKind : std::uint8_t { global, caustic, shadow, indirect };
 
 struct PhotonTraceStats {
   std::uint64_t emitted = 0;  // the N every stored power is divided by
@@ -47,5 +52,12 @@ struct PhotonTraceStats {
 std::vector<Photon> trace_photons(const Scene& scene, PhotonMapKind kind, std::uint64_t count, int max_depth,
                                   const SampledWavelengths& lambda, std::uint64_t seed, std::uint64_t pass,
                                   PhotonTraceStats& stats);
+
+// The same photons, handed to consume block by block (the photons stored by at
+// most 4096 emitted ones, in emission order within a block) from the tracing
+// threads, instead of being kept: memory stays bounded whatever the count.
+void for_each_photon_block(const Scene& scene, PhotonMapKind kind, std::uint64_t count, int max_depth,
+                           const SampledWavelengths& lambda, std::uint64_t seed, std::uint64_t pass,
+                           const std::function<void(std::span<const Photon>)>& consume, PhotonTraceStats& stats);
 
 }  // namespace candela

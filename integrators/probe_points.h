@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scenes/probe_description.h"
+#include "scenes/scene.h"
 
 namespace candela {
 
@@ -19,6 +20,10 @@ struct ProbePoint {
   float aperture = 0.0f;  // radians
   bool luminance = false;
 };
+
+// True if p lies on a surface facing n: a short ray from just above p back along -n meets one at p (an
+// illuminance probe there measures the light arriving at that surface).
+bool probe_on_surface(const Scene& scene, const glm::vec3& p, const glm::vec3& n);
 
 // The points, and run.probes laid out to receive their results.
 std::vector<ProbePoint> enumerate_probe_points(const std::vector<ProbeDescription>& probes, ProbeRun& run);

@@ -4,12 +4,23 @@
 #include "integrators/thread_limit.h"
 
 #include <chrono>
+#include <glm/geometric.hpp>
 #include <cmath>
 #include <memory>
 #include <numbers>
 #include <tbb/parallel_for.h>
 
 namespace candela {
+bool probe_on_surface(const Scene& scene, const glm::vec3& p, const glm::vec3& n) {
+  const float e = 16.0f * probe_position_error(p, scene.coordinate_magnitude());
+  Ray ray;
+  ray.origin = p + n * e;
+  ray.direction = -n;
+  ray.tmax = 2.0f * e;
+  const auto hit = scene.geometry().intersect(ray);
+  return hit && std::abs(glm::dot(hit->geometric_normal, n)) > 0.99f;
+}
+
 std::vector<ProbePoint> enumerate_probe_points(const std::vector<ProbeDescription>& probes, ProbeRun& run) {
   std::vector<ProbePoint> points;
   for (std::size_t i = 0; i < probes.size(); ++i) {

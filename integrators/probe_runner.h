@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "integrators/probe_estimator.h"
+#include "integrators/progressive_bias.h"
 #include "integrators/running_statistics.h"
 #include "scenes/probe_description.h"
 #include "scenes/scene.h"
@@ -50,6 +51,8 @@ struct ProbeRunSettings {
 struct ProbePointResult {
   glm::vec3 position{0.0f};
   RunningStatistics photopic, scotopic;
+  // Progressive estimators (sppm) only: the bias of photopic's mean, estimated from its passes.
+  ProgressiveBiasFit photopic_bias;
 };
 
 struct ProbeResult {

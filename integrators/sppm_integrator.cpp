@@ -1,0 +1,409 @@
+#include "integrators/sppm_integrator.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "geometry/ray_offset.h"
+#include "integrators/next_event.h"
+#include "integrators/pass_wavelengths.h"
+#include "integrators/photon_density.h"
+#include "integrators/photon_tracer.h"
+#include "integrators/probe_estimator.h"
+#include "integrators/probe_points.h"
+#include "integrators/progressive_radius.h"
+#include "integrators/thread_limit.h"
+#include "integrators/visible_point_grid.h"
+#include "materials/hemisphere_sampling.h"
+#include "photometry/photometry.h"
+
+namespace candela {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr float kPi = std::numbers::pi_v<float>;
+constexpr float kNormalCosine = 0.9f;  // the normal test, as in photon_density.cpp
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// A visible point of one pass: where photons are gathered for one sample.
+struct VisiblePoint {
+  glm::vec3 position{0.0f}, normal{0.0f};  // normal: geometric, on the side the sample looks from
+  Frame frame;
+  glm::vec3 wo{0.0f};
+  const Bsdf* bsdf = nullptr;  // null: an irradiance point (a probe on a surface)
+  SampledSpectrum weight{1.0f};
+  SampledWavelengths lambda;
+  float radius = 0.0f;
+  std::array<float, kSpectrumSamples> tau{};  // sum of f Phi, added atomically by the photon threads
+};
+
+// One sample of a pass: what it gathered on its way (emission, direct light) and its visible point, if any.
+struct PassSample {
+  SampledSpectrum partial{0.0f};
+  SampledWavelengths lambda;
+  std::int32_t visible = -1;
+};
+
+// Follows ray through specular events to its first non-specular point: emission met on the way (from the first
+// hit on when first_emission, else only after a specular event), next-event estimation there, and the visible
+// point. distance: the path length to it (for pixel footprints).
+struct Traced {
+  SampledSpectrum partial{0.0f};
+  std::optional<VisiblePoint> visible;
+  float distance = 0.0f;
+};
+
+Traced trace_to_visible(const Scene& scene, Ray ray, SampledWavelengths& lambda, SampleStream& stream, int max_depth,
+                        bool first_emission, RayCounts& counts) {
+  Traced t;
+  SampledSpectrum beta(1.0f);
+  for (int depth = 0; depth <= max_depth; ++depth) {
+    ++counts.bounce;
+    const bool count_emission = first_emission || depth > 0;
+    const auto hit = scene.geometry().intersect(ray);
+    if (!hit) {
+      if (count_emission)
+        for (const InfiniteLight* light : scene.infinite_lights()) t.partial += beta * light->radiance(ray.direction, lambda);
+      break;
+    }
+    t.distance += glm::length(hit->position - ray.origin);
+    const ShapeBinding& binding = scene.binding(hit->shape_index);
+    if (binding.emitter && count_emission)
+      t.partial += beta * binding.emitter->radiance(hit->geometric_normal, -ray.direction, lambda);
+    if (!binding.bsdf || depth == max_depth) break;
+    const Frame frame = shading_frame(*hit);
+    const glm::vec3 wo = frame.to_local(-ray.direction);
+    if (binding.bsdf->is_specular()) {
+      const float u_lobe = stream.next_1d();
+      const auto bs = binding.bsdf->sample(wo, u_lobe, stream.next_2d(), lambda);
+      if (!bs || !(bs->pdf > 0.0f)) break;
+      beta *= bs->weight();
+      if (beta.is_black() || !beta.is_finite()) break;
+      ray = spawn_ray(*hit, glm::normalize(frame.to_world(bs->wi)));
+      continue;
+    }
+    const ShadingPoint sp{&*hit, binding.bsdf, frame, wo};
+    t.partial += beta * estimate_direct_light(scene, sp, lambda, stream, DirectLightWeighting::unit, counts);
+    VisiblePoint v;
+    v.position = hit->position;
+    v.normal = glm::dot(hit->geometric_normal, -ray.direction) >= 0.0f ? hit->geometric_normal : -hit->geometric_normal;
+    v.frame = frame;
+    v.wo = wo;
+    v.bsdf = binding.bsdf;
+    v.weight = beta;
+    v.lambda = lambda;
+    t.visible = v;
+    break;
+  }
+  return t;
+}
+
+// Adds every photon of a block to the visible points within their radius.
+void splat(std::span<const Photon> photons, const VisiblePointGrid& grid, std::vector<VisiblePoint>& points) {
+  for (const Photon& ph : photons) {
+    const glm::vec3 incoming = ph.incoming(), n = ph.normal();
+    grid.for_each_near(ph.position, [&](std::uint32_t j) {
+      VisiblePoint& v = points[j];
+      if (glm::dot(n, v.normal) < kNormalCosine || glm::dot(incoming, v.normal) <= 0.0f) return;
+      SampledSpectrum value = photon_power_at(ph, v.lambda);
+      if (v.bsdf) value *= v.bsdf->eval(v.wo, v.frame.to_local(incoming), v.lambda);
+      for (int i = 0; i < kSpectrumSamples; ++i)
+        if (value[i] != 0.0f) std::atomic_ref<float>(v.tau[static_cast<std::size_t>(i)]).fetch_add(value[i], std::memory_order_relaxed);
+    });
+  }
+}
+
+// The photons of a pass into the visible points (through the grid); returns the rays the photons cast.
+std::uint64_t gather_photons(const Scene& scene, std::vector<VisiblePoint>& points, std::uint64_t photons, int max_depth,
+                             const SampledWavelengths& lambda, std::uint64_t seed, std::uint64_t pass,
+                             VisiblePointGrid& grid) {
+  std::vector<glm::vec3> positions(points.size());
+  std::vector<float> radii(points.size());
+  for (std::size_t j = 0; j < points.size(); ++j) positions[j] = points[j].position, radii[j] = points[j].radius;
+  grid.build(positions, radii);
+  PhotonTraceStats stats;
+  for_each_photon_block(
+      scene, PhotonMapKind::indirect, photons, max_depth, lambda, seed, pass,
+      [&](std::span<const Photon> block) { splat(block, grid, points); }, stats);
+  return stats.rays;
+}
+
+SampledSpectrum finish(const PassSample& s, const std::vector<VisiblePoint>& points) {
+  if (s.visible < 0) return s.partial;
+  const VisiblePoint& v = points[static_cast<std::size_t>(s.visible)];
+  const float area = kPi * v.radius * v.radius;
+  return s.partial + v.weight * SampledSpectrum(v.tau) / area;
+}
+
+}  // namespace
+
+SppmIntegrator::SppmIntegrator(const Scene& scene, SppmSettings settings) : scene_(scene), settings_(settings) {
+  probe_radius_ = settings_.initial_radius_m > 0.0f ? settings_.initial_radius_m : 0.02f * scene.bounding_radius();
+}
+
+std::string SppmIntegrator::summary() const {
+  return "progressive photon mapping (SPPM, memoryless radius sequence): visible points from camera or probe paths "
+         "each pass, direct light by next-event estimation, all other light from photons splatted into the visible "
+         "points through a hash grid";
+}
+
+std::vector<IntegratorParameter> SppmIntegrator::parameters() const {
+  return {{"alpha", number(settings_.alpha)},
+          {"photons_per_pass", settings_.photons ? std::to_string(settings_.photons) : "image pixels (images), 100000 (probes)"},
+          {"initial_radius_pixels", number(settings_.initial_radius_pixels)},
+          {"probe_initial_radius_m", number(probe_radius_)},
+          {"probe_samples", std::to_string(settings_.probe_samples)},
+          {"max_depth", std::to_string(settings_.max_depth)}};
+}
+
+std::string SppmIntegrator::error_meaning() const {
+  return "standard error of the mean of independent passes (noise; the density estimate's bias falls with the "
+         "radius as the passes go on but is not included; probes report a bias estimate beside it)";
+}
+
+RenderStats SppmIntegrator::render(const PerspectiveCamera& camera, const RenderSettingsResolved& settings, Film& film,
+                                   const RenderControl& control) const {
+  const auto start = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  const auto limit = thread_limit(settings.threads);
+  RenderStats stats;
+  stats.spp_requested = settings.spp;
+  const int w = camera.width(), h = camera.height();
+  const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  const std::uint64_t photons = settings_.photons ? settings_.photons : std::max<std::uint64_t>(pixels, 10000);
+  // The angle one pixel subtends at the image centre.
+  const glm::vec2 centre(0.5f * static_cast<float>(w), 0.5f * static_cast<float>(h));
+  const float pixel_angle = std::acos(std::clamp(
+      glm::dot(camera.generate_ray(centre).direction, camera.generate_ray(centre + glm::vec2(1.0f, 0.0f)).direction),
+      -1.0f, 1.0f));
+  std::vector<PassSample> samples(pixels);
+  std::vector<VisiblePoint> points;
+  std::vector<std::int32_t> slot(pixels);
+  VisiblePointGrid grid;
+  for (int pass = 0; pass < settings.spp; ++pass) {
+    if (pass > 0 && ((control.cancel && control.cancel->load()) ||
+                     (control.time_limit_s > 0.0 && elapsed() > control.time_limit_s))) {
+      stats.stopped_early = true;
+      break;
+    }
+    const SampledWavelengths lambda = pass_wavelengths(settings.seed, static_cast<std::uint64_t>(pass));
+    const float scale = static_cast<float>(std::sqrt(progressive_radius2_scale(static_cast<std::uint64_t>(pass), settings_.alpha)));
+    std::vector<std::optional<VisiblePoint>> found(pixels);
+    std::atomic<std::uint64_t> camera_rays{0}, bounce_rays{0}, shadow_rays{0};
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+      RayCounts rays;
+      for (std::size_t p = r.begin(); p < r.end(); ++p) {
+        const int x = static_cast<int>(p % static_cast<std::size_t>(w)), y = static_cast<int>(p / static_cast<std::size_t>(w));
+        SampleStream stream(settings.seed, p, static_cast<std::uint64_t>(pass));
+        SampledWavelengths l = lambda;
+        const CameraRay cr = camera.generate_ray(glm::vec2(static_cast<float>(x), static_cast<float>(y)) + stream.pixel_offset());
+        Ray ray;
+        ray.origin = cr.origin;
+        ray.direction = cr.direction;
+        ++rays.camera;
+        Traced t = trace_to_visible(scene_, ray, l, stream, settings_.max_depth, true, rays);
+        --rays.bounce;  // the first segment was the camera ray
+        samples[p].partial = t.partial;
+        samples[p].lambda = l;
+        if (t.visible) {
+          t.visible->radius = settings_.initial_radius_pixels * pixel_angle * t.distance * scale;
+          found[p] = std::move(t.visible);
+        }
+      }
+      camera_rays.fetch_add(rays.camera, std::memory_order_relaxed);
+      bounce_rays.fetch_add(rays.bounce, std::memory_order_relaxed);
+      shadow_rays.fetch_add(rays.shadow, std::memory_order_relaxed);
+    });
+    points.clear();
+    for (std::size_t p = 0; p < pixels; ++p) {
+      samples[p].visible = -1;
+      if (found[p] && found[p]->radius > 0.0f) {
+        samples[p].visible = static_cast<std::int32_t>(points.size());
+        points.push_back(*found[p]);
+      }
+    }
+    found.clear();
+    found.shrink_to_fit();
+    const std::uint64_t photon_rays = gather_photons(scene_, points, photons, settings_.max_depth, lambda, settings.seed,
+                                                     static_cast<std::uint64_t>(pass), grid);
+    tbb::parallel_for(tbb::blocked_range<int>(0, h, 8), [&](const tbb::blocked_range<int>& rows) {
+      for (int y = rows.begin(); y < rows.end(); ++y)
+        for (int x = 0; x < w; ++x) {
+          const std::size_t p = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+          film.add_sample(x, y, finish(samples[p], points), samples[p].lambda);
+        }
+    });
+    stats.rays += RayCounts{camera_rays.load(), bounce_rays.load() + photon_rays, shadow_rays.load(), 0};
+    ++stats.passes_completed;
+    stats.paths += pixels;
+    if (control.progress) control.progress(static_cast<double>(pass + 1) / settings.spp, elapsed());
+  }
+  stats.seconds = elapsed();
+  return stats;
+}
+
+ProbeRun SppmIntegrator::measure(const std::vector<ProbeDescription>& probes, const ProbeRunSettings& settings) const {
+  const auto start = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  const auto limit = thread_limit(settings.threads);
+  ProbeRun run;
+  const std::vector<ProbePoint> points = enumerate_probe_points(probes, run);
+  std::vector<char> surface(points.size(), 0);
+  for (std::size_t k = 0; k < points.size(); ++k)
+    surface[k] = !points[k].luminance && probe_on_surface(scene_, points[k].position, points[k].normal);
+  const int m = std::max(1, settings_.probe_samples);
+  const std::uint64_t photons = settings_.photons ? settings_.photons : 100'000;
+  const std::uint64_t min_passes = std::min(settings.samples, settings.max_samples);
+  const std::uint64_t max_passes = settings.rel_error ? settings.max_samples : min_passes;
+  run.converged = !settings.rel_error;
+  VisiblePointGrid grid;
+  // Sample j of point k: samples[k * (m + 1) + j]; j = m is a surface probe's own irradiance point.
+  const std::size_t per_point = static_cast<std::size_t>(m) + 1;
+  std::vector<PassSample> samples(points.size() * per_point);
+  std::vector<VisiblePoint> visible;
+  for (std::uint64_t pass = 0; pass < max_passes; ++pass) {
+    if (pass > 0 && ((settings.cancel && settings.cancel->load()) ||
+                     (settings.time_limit_s > 0.0 && elapsed() > settings.time_limit_s))) {
+      run.stopped_early = true;
+      break;
+    }
+    const SampledWavelengths lambda = pass_wavelengths(settings.seed, pass);
+    const double t = progressive_radius2_scale(pass, settings_.alpha);
+    const float radius = probe_radius_ * static_cast<float>(std::sqrt(t));
+    std::vector<std::optional<VisiblePoint>> found(samples.size());
+    tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t k) {
+      const ProbePoint& q = points[k];
+      RayCounts counts;
+      const std::uint64_t key = (static_cast<std::uint64_t>(q.probe) << 32) | q.index;
+      const float err = probe_position_error(q.position, scene_.coordinate_magnitude());
+      for (int j = 0; j < m; ++j) {
+        PassSample& s = samples[k * per_point + static_cast<std::size_t>(j)];
+        SampleStream stream(settings.seed, key, pass * static_cast<std::uint64_t>(m) + static_cast<std::uint64_t>(j));
+        SampledWavelengths l = lambda;
+        s.partial = SampledSpectrum(0.0f);
+        Ray ray;
+        bool trace = true;
+        if (q.luminance) {
+          const glm::vec2 u = stream.pixel_offset();
+          const float cos_max = std::cos(q.aperture);
+          const float z = 1.0f - u.x * (1.0f - cos_max);
+          const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+          const float phi = 2.0f * kPi * u.y;
+          ray.direction = glm::normalize(Frame::from_normal(q.direction).to_world({r * std::cos(phi), r * std::sin(phi), z}));
+          ray.origin = offset_ray_origin(q.position, q.direction, err, q.direction);
+        } else {
+          // Direct light at the probe: next-event estimation to every light.
+          const LightSampleContext ctx{q.position, q.normal};
+          for (const Light* light : scene_.lights()) {
+            const auto ls = light->sample_li(ctx, stream.next_2d(), l);
+            if (!ls || !(ls->pdf > 0.0f)) continue;
+            const float c = glm::dot(ls->wi, q.normal);
+            if (c <= 0.0f) continue;
+            Ray shadow;
+            shadow.origin = offset_ray_origin(q.position, q.normal, err, ls->wi);
+            shadow.direction = ls->wi;
+            shadow.tmax = std::isinf(ls->distance) ? INFINITY : glm::length(ls->p_light - shadow.origin) * (1.0f - kShadowEpsilon);
+            if (scene_.geometry().occluded(shadow)) continue;
+            s.partial += ls->radiance * (c / ls->pdf);
+          }
+          // On a surface the probe gathers photons itself; in free space a cosine-weighted ray finds a visible point
+          // whose reflected radiance, times pi, is the rest of the irradiance.
+          trace = !surface[k];
+          if (trace) {
+            const glm::vec3 local = sample_cosine_hemisphere(stream.pixel_offset());
+            ray.direction = glm::normalize(Frame::from_normal(q.normal).to_world(local));
+            ray.origin = offset_ray_origin(q.position, q.normal, err, ray.direction);
+          }
+        }
+        if (trace) {
+          Traced tr = trace_to_visible(scene_, ray, l, stream, settings_.max_depth, q.luminance, counts);
+          const float factor = q.luminance ? 1.0f : kPi;
+          s.partial += tr.partial * factor;
+          if (tr.visible) {
+            tr.visible->weight *= factor;
+            tr.visible->radius = radius;
+            found[k * per_point + static_cast<std::size_t>(j)] = std::move(tr.visible);
+          }
+        }
+        s.lambda = l;
+      }
+      PassSample& own = samples[k * per_point + static_cast<std::size_t>(m)];
+      own.partial = SampledSpectrum(0.0f);
+      own.lambda = lambda;
+      if (surface[k]) {
+        VisiblePoint v;
+        v.position = q.position;
+        v.normal = q.normal;
+        v.lambda = lambda;
+        v.radius = radius;
+        found[k * per_point + static_cast<std::size_t>(m)] = v;
+      }
+    });
+    visible.clear();
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      samples[i].visible = -1;
+      if (found[i]) {
+        samples[i].visible = static_cast<std::int32_t>(visible.size());
+        visible.push_back(*found[i]);
+      }
+    }
+    gather_photons(scene_, visible, photons, settings_.max_depth, lambda, settings.seed, pass, grid);
+    bool all_converged = true;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      double photopic = 0.0, scotopic = 0.0;
+      for (int j = 0; j < m; ++j) {
+        const PassSample& s = samples[k * per_point + static_cast<std::size_t>(j)];
+        const SampledSpectrum v = finish(s, visible);
+        photopic += estimate_photometric(v, s.lambda, Vision::photopic) / m;
+        scotopic += estimate_photometric(v, s.lambda, Vision::scotopic) / m;
+      }
+      const PassSample& own = samples[k * per_point + static_cast<std::size_t>(m)];
+      if (own.visible >= 0) {
+        const SampledSpectrum e = finish(own, visible);
+        photopic += estimate_photometric(e, own.lambda, Vision::photopic);
+        scotopic += estimate_photometric(e, own.lambda, Vision::scotopic);
+      }
+      ProbePointResult& out = run.probes[points[k].probe].points[points[k].index];
+      out.photopic.add(photopic);
+      out.scotopic.add(scotopic);
+      out.photopic_bias.add(photopic, t);
+      if (settings.rel_error) {
+        const double se = out.photopic.standard_error(), b = out.photopic_bias.bias(),
+                     sb = out.photopic_bias.bias_standard_error();
+        const double total = std::sqrt(se * se + b * b + sb * sb);
+        all_converged = all_converged && out.photopic.count() >= 3 && total <= *settings.rel_error * std::abs(out.photopic.mean());
+      }
+    }
+    const std::uint64_t done = pass + 1;
+    if (settings.on_round) {
+      ProbeProgress progress;
+      progress.elapsed_s = elapsed();
+      progress.samples_done = done * points.size();
+      const std::uint64_t left = done < min_passes ? min_passes - done : (settings.rel_error ? 0 : max_passes - done);
+      progress.samples_remaining = left * points.size();
+      progress.eta_s = progress.elapsed_s * static_cast<double>(left) / static_cast<double>(done);
+      settings.on_round(progress, run);
+    }
+    if (settings.rel_error && all_converged && done >= min_passes) {
+      run.converged = true;
+      break;
+    }
+  }
+  run.total_time_s = elapsed();
+  for (auto& r : run.probes) r.time_s = run.total_time_s / static_cast<double>(std::max<std::size_t>(1, run.probes.size()));
+  return run;
+}
+
+}  // namespace candela
