@@ -55,7 +55,9 @@ void fit(std::vector<T>& v, std::size_t n) {
 
 void VisiblePointGrid::build(std::span<const glm::vec3> positions, std::span<const float> radii,
                              const VisiblePointGridSettings& settings) {
-  if (positions.size() != radii.size()) throw std::invalid_argument("VisiblePointGrid: positions and radii differ in length");
+  if (positions.size() != radii.size()) {
+    throw std::invalid_argument("VisiblePointGrid: positions and radii differ in length");
+  }
   if (positions.size() > std::numeric_limits<std::uint32_t>::max()) {
     throw std::length_error("VisiblePointGrid: more than 2^32 - 1 points");
   }
@@ -68,7 +70,9 @@ void VisiblePointGrid::build(std::span<const glm::vec3> positions, std::span<con
   std::size_t count = 0;
   for (std::size_t j = 0; j < radii.size(); ++j) {
     const float r = radii[j];
-    if (!(r >= 0.0f) || std::isinf(r)) throw std::invalid_argument("VisiblePointGrid: a radius is negative or not finite");
+    if (!(r >= 0.0f) || std::isinf(r)) {
+      throw std::invalid_argument("VisiblePointGrid: a radius is negative or not finite");
+    }
     if (kept(j)) largest = std::max(largest, r), ++count;
   }
 

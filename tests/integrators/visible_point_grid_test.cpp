@@ -153,7 +153,8 @@ TEST(VisiblePointGrid, RejectsBadInput) {
 
 TEST(VisiblePointGrid, LeavesOutZeroRadiiAndNonFinitePositions) {
   PointSet set;
-  set.positions = {{0.5f, 0.5f, 0.5f}, {0.5f, 0.5f, 0.5f}, {kNaN, 0.5f, 0.5f}, {0.5f, -kInf, 0.5f}, {0.51f, 0.5f, 0.5f}};
+  set.positions = {
+      {0.5f, 0.5f, 0.5f}, {0.5f, 0.5f, 0.5f}, {kNaN, 0.5f, 0.5f}, {0.5f, -kInf, 0.5f}, {0.51f, 0.5f, 0.5f}};
   set.radii = {0.1f, 0.0f, 0.1f, 0.1f, 0.1f};
   VisiblePointGrid grid;
   grid.build(set.positions, set.radii);
@@ -291,7 +292,8 @@ TEST(VisiblePointGrid, RepeatedBuildsStayWithinTheLargestBuild) {
   }
   // And the last build still answers right.
   grid.build(std::span(set.positions).first(20000), std::span(set.radii).first(20000));
-  PointSet prefix{{set.positions.begin(), set.positions.begin() + 20000}, {set.radii.begin(), set.radii.begin() + 20000}};
+  const PointSet prefix{{set.positions.begin(), set.positions.begin() + 20000},
+                        {set.radii.begin(), set.radii.begin() + 20000}};
   for (const glm::vec3& x : queries(prefix, 200, 23)) expect_matches_brute_force(grid, prefix, x, "after 100 builds");
 }
 
