@@ -17,9 +17,14 @@
 // radius of x has its centre in that box, so those cubes hold every answer.
 // The cube side defaults to 2R, which makes the box meet at most 2 cubes per
 // axis: at most 8 slots, where a side of R would need up to 27 (3 per axis).
-// Eight lookups over a volume of (4R)^3 or 27 over (3R)^3: with about one point
-// per pixel footprint the points per lookup are few either way, and fewer,
-// cheaper lookups win (bench/visible_point_grid_bench.cpp measures both).
+// Side R with only the 8 cubes picked by which half of its cube x lies in
+// would miss points: along an axis, x at 0.4R in cube [0, R) reads cubes -1 and
+// 0, yet a point at 1.1R in cube 1 is 0.7R away. The half rule needs side 2R,
+// where all within R of a lower half lies in that cube and the one below; the
+// box test used here is that rule stated without halves. Eight lookups over
+// (4R)^3 or 27 over (3R)^3: for one SPPM pass of 512x512 points, photon
+// queries took about 280 ns with side 2R and 600 ns with side R
+// (bench/visible_point_grid_bench.cpp), the same points found.
 // Cubes that hash to the same slot are read once: a slot already read in this
 // query is skipped, so no point is visited twice.
 //
