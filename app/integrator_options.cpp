@@ -8,7 +8,7 @@ namespace candela {
 
 void add_integrator_options(CLI::App& command, IntegratorOptions& o) {
   command.add_option("--integrator", o.integrator,
-                     "path (path tracer), photon (photon mapping) or auto (the path tracer unless light from a delta "
+                     "path (path tracer), photon (photon mapping), sppm (progressive photon mapping) or auto (the path tracer unless light from a delta "
                      "light reaches diffuse surfaces through specular ones); default: the scene's render.integrator, "
                      "else auto")
       ->check(CLI::IsMember({"auto", "path", "photon", "sppm"}));
@@ -22,6 +22,14 @@ void add_integrator_options(CLI::App& command, IntegratorOptions& o) {
       ->check(CLI::Range(0, 4096));
   command.add_option("--kernel", o.kernel, "photon: density kernel, epanechnikov (default) or cone")
       ->check(CLI::IsMember({"epanechnikov", "cone"}));
+  command.add_option("--alpha", o.alpha, "sppm: radius reduction per pass, r^2 *= (i + alpha) / (i + 1) (default 2/3)")
+      ->check(CLI::Range(0.01, 0.99));
+  command.add_option("--initial-radius", o.initial_radius,
+                     "sppm: the first pass's radius, metres (probes; default 2 % of the scene's bounding radius), or "
+                     "pixel footprints (images; default 2)")
+      ->check(CLI::PositiveNumber);
+  command.add_option("--sppm-photons", o.sppm_photons, "sppm: photons per pass (default: the image's pixels; probes 100000)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 32));
   command.add_flag("--shadow-photons", o.shadow_photons,
                    "photon: skip shadow rays where the lecture's shadow photons agree (an approximation)");
 }
@@ -39,6 +47,10 @@ IntegratorSettings resolve_integrator_settings(const IntegratorOptions& o, const
   if (o.gather_rays) s.photon.gather_rays = *o.gather_rays;
   if (o.kernel == "cone") s.photon.kernel = PhotonKernel::cone;
   s.photon.shadow_photons = o.shadow_photons;
+  s.sppm.max_depth = path.max_depth;
+  if (o.alpha) s.sppm.alpha = *o.alpha;
+  if (o.initial_radius) s.sppm.initial_radius_m = s.sppm.initial_radius_pixels = static_cast<float>(*o.initial_radius);
+  if (o.sppm_photons) s.sppm.photons = *o.sppm_photons;
   return s;
 }
 

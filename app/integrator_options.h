@@ -19,6 +19,8 @@ struct IntegratorOptions {
   std::optional<int> k, gather_rays;
   std::string kernel;
   bool shadow_photons = false;
+  std::optional<double> alpha, initial_radius;
+  std::optional<std::uint64_t> sppm_photons;
 };
 
 void add_integrator_options(CLI::App& command, IntegratorOptions& options);

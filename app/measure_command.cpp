@@ -53,10 +53,22 @@ nlohmann::ordered_json probe_json(const ProbeResult& r) {
   j["name"] = p.name;
   j["quantity"] = lum ? "luminance" : "illuminance";
   j["unit"] = lum ? "cd/m2" : "lx";
-  const auto stats = [](const RunningStatistics& s) {
-    return nlohmann::ordered_json{{"value", s.mean()},
-                          {"std_error", s.standard_error()},
-                          {"ci95", {s.mean() - 1.959964 * s.standard_error(), s.mean() + 1.959964 * s.standard_error()}}};
+  // A progressive estimate (sppm) also states its bias, estimated from its passes; its 95 % interval then
+  // reaches from the value with the bias taken out, widened by both errors, to the value itself so widened:
+  // [mean - max(b, 0) - 1.96 s, mean - min(b, 0) + 1.96 s] with s^2 = std_error^2 + bias_std_error^2.
+  const auto stats_of = [](const ProbePointResult& pt) {
+    const RunningStatistics& s = pt.photopic;
+    nlohmann::ordered_json o{{"value", s.mean()}, {"std_error", s.standard_error()}};
+    if (pt.photopic_bias.count() == 0) {
+      o["ci95"] = {s.mean() - 1.959964 * s.standard_error(), s.mean() + 1.959964 * s.standard_error()};
+      return o;
+    }
+    const double b = pt.photopic_bias.bias(), sb = pt.photopic_bias.bias_standard_error();
+    const double total = std::sqrt(s.standard_error() * s.standard_error() + sb * sb);
+    o["bias_estimate"] = pt.photopic_bias.valid() ? nlohmann::ordered_json(b) : nlohmann::ordered_json(nullptr);
+    o["bias_std_error"] = pt.photopic_bias.valid() ? nlohmann::ordered_json(sb) : nlohmann::ordered_json(nullptr);
+    o["ci95"] = {s.mean() - std::max(b, 0.0) - 1.959964 * total, s.mean() - std::min(b, 0.0) + 1.959964 * total};
+    return o;
   };
   std::uint64_t samples = 0;
   for (const auto& pt : r.points) samples += pt.photopic.count();
@@ -66,7 +78,7 @@ nlohmann::ordered_json probe_json(const ProbeResult& r) {
     nlohmann::ordered_json points = nlohmann::ordered_json::array();
     double lo = 1e300, hi = -1e300, sum = 0.0, var_sum = 0.0;
     for (const auto& pt : r.points) {
-      nlohmann::ordered_json q = stats(pt.photopic);
+      nlohmann::ordered_json q = stats_of(pt);
       q["position"] = {pt.position.x, pt.position.y, pt.position.z};
       if (p.scotopic) q["scotopic_value"] = pt.scotopic.mean(), q["scotopic_std_error"] = pt.scotopic.standard_error();
       points.push_back(q);
@@ -84,7 +96,7 @@ nlohmann::ordered_json probe_json(const ProbeResult& r) {
     j["points"] = points;
   } else {
     j["type"] = lum ? "luminance" : "illuminance";
-    const auto s = stats(r.points[0].photopic);
+    const auto s = stats_of(r.points[0]);
     j.update(s);
     if (p.scotopic)
       j["scotopic_value"] = r.points[0].scotopic.mean(), j["scotopic_std_error"] = r.points[0].scotopic.standard_error();

@@ -4,6 +4,7 @@
 
 #include "integrators/path_integrator.h"
 #include "integrators/photon_integrator.h"
+#include "integrators/sppm_integrator.h"
 #include "integrators/unsampled_light_check.h"
 
 namespace candela {
@@ -28,10 +29,8 @@ IntegratorKind parse_integrator_kind(const std::string& text, const std::string&
   if (text == "auto") return IntegratorKind::automatic;
   if (text == "path") return IntegratorKind::path;
   if (text == "photon") return IntegratorKind::photon;
-  if (text == "sppm")
-    throw std::invalid_argument(where + ": 'sppm' (progressive photon mapping) is not available yet; expected path, "
-                                "photon or auto");
-  throw std::invalid_argument(where + ": expected path, photon or auto, got '" + text + "'");
+  if (text == "sppm") return IntegratorKind::sppm;
+  throw std::invalid_argument(where + ": expected path, photon, sppm or auto, got '" + text + "'");
 }
 
 std::string to_string(IntegratorKind kind) {
@@ -39,6 +38,7 @@ std::string to_string(IntegratorKind kind) {
     case IntegratorKind::automatic: return "auto";
     case IntegratorKind::path: return "path";
     case IntegratorKind::photon: return "photon";
+    case IntegratorKind::sppm: return "sppm";
   }
   return "?";
 }
@@ -60,6 +60,10 @@ IntegratorPlan plan_integrator(const Scene& scene, const IntegratorSettings& set
   } else {
     plan.kind = settings.kind;
     plan.reason = "requested";
+  }
+  if (plan.kind == IntegratorKind::sppm) {
+    plan.caustic_reason = "progressive photon mapping gathers every photon but the direct ones (no separate maps)";
+    return plan;
   }
   if (plan.kind != IntegratorKind::photon) return plan;
 
@@ -93,6 +97,7 @@ std::unique_ptr<Integrator> make_integrator(const Scene& scene, const Integrator
                                             const IntegratorPlan& plan) {
   if (plan.kind == IntegratorKind::photon)
     return std::make_unique<PhotonIntegrator>(scene, settings.photon, plan.caustic_map, plan.global_map);
+  if (plan.kind == IntegratorKind::sppm) return std::make_unique<SppmIntegrator>(scene, settings.sppm);
   return std::make_unique<PathIntegrator>(scene, settings.path);
 }
 

@@ -17,13 +17,14 @@
 #include "integrators/integrator.h"
 #include "integrators/path_tracer.h"
 #include "integrators/photon_map_settings.h"
+#include "integrators/sppm_settings.h"
 #include "scenes/scene.h"
 
 namespace candela {
 
-enum class IntegratorKind { automatic, path, photon };
+enum class IntegratorKind { automatic, path, photon, sppm };
 
-// "auto", "path", "photon"; anything else throws std::invalid_argument with
+// "auto", "path", "photon", "sppm"; anything else throws std::invalid_argument with
 // `where` (an option or key path) and the names accepted.
 IntegratorKind parse_integrator_kind(const std::string& text, const std::string& where);
 std::string to_string(IntegratorKind kind);
@@ -32,6 +33,7 @@ struct IntegratorSettings {
   IntegratorKind kind = IntegratorKind::automatic;
   PathTracerSettings path;
   PhotonMapSettings photon;
+  SppmSettings sppm;
 };
 
 struct IntegratorPlan {

@@ -37,7 +37,7 @@ struct RenderSettings {
   // Russian-roulette throughput threshold (PathTracerSettings); unset: the
   // command's own default.
   std::optional<double> roulette_threshold;
-  // "auto", "path" or "photon" (integrators/integrator_plan.h); the command line may override it.
+  // "auto", "path", "photon" or "sppm" (integrators/integrator_plan.h); the command line may override it.
   std::string integrator = "auto";
 };
 

@@ -50,9 +50,8 @@ RenderSettings parse_render(JsonObject o) {
   r.seed = static_cast<std::uint64_t>(o.integer_or("seed", 0, 0, 2147483647));
   r.roulette_threshold = o.optional_number("roulette_threshold", {0.0, 1.0, true});
   r.integrator = o.string_or("integrator", r.integrator);
-  if (r.integrator != "auto" && r.integrator != "path" && r.integrator != "photon")
-    o.fail("integrator", r.integrator == "sppm" ? "path, photon or auto ('sppm', progressive photon mapping, is not available yet)"
-                                                : "path, photon or auto");
+  if (r.integrator != "auto" && r.integrator != "path" && r.integrator != "photon" && r.integrator != "sppm")
+    o.fail("integrator", "path, photon, sppm or auto");
   o.finish();
   return r;
 }

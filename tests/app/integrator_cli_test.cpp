@@ -170,15 +170,10 @@ TEST(IntegratorCli, RenderWithPhotonNamesItInTheExr) {
   EXPECT_NE(p.attributes.at("candela.stderrMeaning"), a.at("candela.stderrMeaning"));
 }
 
-TEST(IntegratorCli, UnknownIntegratorsExitTwoWithOneLine) {
+TEST(IntegratorCli, UnknownIntegratorExitsTwoWithOneLine) {
   const fs::path dir = scratch("render_bad");
   const std::string cornell = std::string(CANDELA_SOURCE_DIR) + "/scenes/cornell-box.json";
   const fs::path exr = dir / "never.exr";
-  const auto sppm = test::run_candela("render " + cornell + " --integrator sppm --resolution 4x4 -o " + exr.string(), true);
-  EXPECT_EQ(sppm.exit_code, 2) << sppm.out;
-  EXPECT_EQ(count_lines(sppm.out), 1) << sppm.out;
-  EXPECT_NE(sppm.out.find("sppm"), std::string::npos) << sppm.out;
-  EXPECT_NE(sppm.out.find("not available"), std::string::npos) << sppm.out;
   const auto bogus = test::run_candela("render " + cornell + " --integrator bogus --resolution 4x4 -o " + exr.string(), true);
   EXPECT_EQ(bogus.exit_code, 2) << bogus.out;
   // One line naming the option and the value; CLI11 adds its standard "Run with --help" hint below it.
