@@ -174,6 +174,7 @@ TEST(IntegratorCli, UnknownIntegratorExitsTwoWithOneLine) {
   const fs::path dir = scratch("render_bad");
   const std::string cornell = std::string(CANDELA_SOURCE_DIR) + "/scenes/cornell-box.json";
   const fs::path exr = dir / "never.exr";
+  fs::remove(exr);
   const auto bogus = test::run_candela("render " + cornell + " --integrator bogus --resolution 4x4 -o " + exr.string(), true);
   EXPECT_EQ(bogus.exit_code, 2) << bogus.out;
   // One line naming the option and the value; CLI11 adds its standard "Run with --help" hint below it.
