@@ -64,7 +64,7 @@ SampledSpectrum photon_irradiance(const PhotonMap& map, const glm::vec3& p, cons
                                   float max_radius) {
   SampledSpectrum E(0.0f);
   for_each_weighted(map, k > 0 ? k : map.k, max_radius > 0.0f ? max_radius : map.max_radius, p, n, scratch, [&](const Photon& ph, float w) {
-    if (glm::dot(ph.incoming(), n) > 0.0f) E += photon_power_at(ph, lambda) * w;
+    E += photon_power_at(ph, lambda) * w;  // the normal test has chosen the side (see sppm_integrator.cpp)
   });
   return E;
 }

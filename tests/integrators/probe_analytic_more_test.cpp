@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "integrators/probe_test_support.h"
@@ -32,8 +33,9 @@ constexpr double kPi = std::numbers::pi;
 
 // Runs the probes of a scene (samples: the path tracer's per point, or the photon integrator's passes).
 test::IntegratorProbeRun measure(const std::string& json, IntegratorKind kind, std::uint64_t samples,
-                                 const std::string& file = "probes.json", const PhotonMapSettings& photon = {}) {
-  return test::measure_scene_probes(json, kind, samples, 3, file, photon);
+                                 const std::string& file = "probes.json", const PhotonMapSettings& photon = {},
+                                 const std::optional<SppmSettings>& sppm = std::nullopt) {
+  return test::measure_scene_probes(json, kind, samples, 3, file, photon, sppm);
 }
 
 // Prints the probe with the exact value (the figures quoted in the note) and checks
@@ -42,7 +44,7 @@ void check(const test::IntegratorProbeRun& m, std::size_t probe, double exact, d
            const char* what) {
   const auto& st = m.run.probes[probe].points[0].photopic;
   std::printf("%-6s %-28s exact %12.6g  estimate %12.6g  std_error %10.3g  samples %8llu  time %.3f s%s\n",
-              m.plan.kind == IntegratorKind::photon ? "photon" : "path", what, exact, st.mean(), st.standard_error(),
+              to_string(m.plan.kind).c_str(), what, exact, st.mean(), st.standard_error(),
               static_cast<unsigned long long>(st.count()), m.seconds, test::photon_maps(m).c_str());
   EXPECT_LT(std::abs(st.mean() - exact), 4.0 * st.standard_error() + bias) << what << ": " << st.mean() << " vs " << exact;
   EXPECT_LT(st.standard_error(), max_rel_sigma * exact) << what;
@@ -71,7 +73,15 @@ TEST_P(ProbeAnalytic, IntegratingSphere) {
     // give ~0.8 %: the 1 % requirement is kept.
     PhotonMapSettings maps;
     maps.global_photons = 2'000;
-    const auto m = measure(json, kind(), samples(4096, 32), "probes.json", maps);
+    // SPPM: the probe gathers the photons within its radius itself; Archimedes' result makes any radius unbiased
+    // here too, so a first radius of 0.25 m (12 % of the scene's bounding radius) gives each pass ~30 times the
+    // photons of the default 2 %, and 64 passes of 4000 photons (128 at rho 0.5, which stores fewer photons per
+    // emitted one) meet the 1 % requirement.
+    SppmSettings progressive;
+    progressive.photons = 4'000;
+    progressive.initial_radius_m = 0.25f;
+    progressive.max_depth = 100000;
+    const auto m = measure(json, kind(), sppm() ? (rho > 0.6 ? 64 : 128) : samples(4096, 32), "probes.json", maps, progressive);
     if (photon()) {
       EXPECT_TRUE(m.plan.global_map) << m.plan.global_reason;
     }

@@ -26,9 +26,12 @@ using test::ProbeAnalytic;
 
 constexpr double kPi = std::numbers::pi;
 
-INSTANTIATE_TEST_SUITE_P(Integrators, ProbeAnalytic, testing::Values(IntegratorKind::path, IntegratorKind::photon),
+INSTANTIATE_TEST_SUITE_P(Integrators, ProbeAnalytic,
+                         testing::Values(IntegratorKind::path, IntegratorKind::photon, IntegratorKind::sppm),
                          [](const testing::TestParamInfo<IntegratorKind>& param) {
-                           return std::string(param.param == IntegratorKind::photon ? "Photon" : "Path");
+                           return std::string(param.param == IntegratorKind::photon ? "Photon"
+                                              : param.param == IntegratorKind::sppm ? "Sppm"
+                                                                                     : "Path");
                          });
 
 // Seed 11 as always; samples are the path tracer's samples per point or the photon integrator's passes.
@@ -41,7 +44,7 @@ test::IntegratorProbeRun measure(const std::string& json, IntegratorKind kind, s
 void expect_within_4_sigma(const test::IntegratorProbeRun& m, const RunningStatistics& st, double exact,
                            double max_relative_sigma, const std::string& what, double bias = 0.0) {
   std::printf("%-6s %-28s exact %12.6g  estimate %12.6g  std_error %10.3g  samples %8llu  time %.3f s%s\n",
-              m.plan.kind == IntegratorKind::photon ? "photon" : "path", what.c_str(), exact, st.mean(),
+              to_string(m.plan.kind).c_str(), what.c_str(), exact, st.mean(),
               st.standard_error(), static_cast<unsigned long long>(st.count()), m.seconds, test::photon_maps(m).c_str());
   EXPECT_LT(std::abs(st.mean() - exact), 4.0 * st.standard_error() + bias) << what << ": " << st.mean() << " vs "
                                                                            << exact << " +- " << st.standard_error();

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "integrators/integrator_plan.h"
@@ -41,7 +42,8 @@ struct IntegratorProbeRun {
 // so its figures are the same; the photon integrator gets `photon` with the scene's max_depth.
 inline IntegratorProbeRun measure_scene_probes(const std::string& json, IntegratorKind kind, std::uint64_t samples,
                                                std::uint64_t seed, const std::string& file,
-                                               const PhotonMapSettings& photon = {}) {
+                                               const PhotonMapSettings& photon = {},
+                                               const std::optional<SppmSettings>& sppm = std::nullopt) {
   IntegratorProbeRun m;
   m.description = std::make_unique<SceneDescription>(parse_scene(json, file));
   m.scene = Scene::build(*m.description);
@@ -51,6 +53,10 @@ inline IntegratorProbeRun measure_scene_probes(const std::string& json, Integrat
   settings.path.max_depth = m.description->render.max_depth;
   settings.photon = photon;
   settings.photon.max_depth = m.description->render.max_depth;
+  // SPPM in the analytic suite: 4000 photons per pass unless given (its passes are many and cheap there).
+  if (sppm) settings.sppm = *sppm;
+  else settings.sppm.photons = 4000;
+  settings.sppm.max_depth = m.description->render.max_depth;
   m.plan = plan_integrator(*m.scene, settings);
   const auto integrator = make_integrator(*m.scene, settings, m.plan);
   ProbeRunSettings s;
@@ -82,9 +88,11 @@ class ProbeAnalytic : public testing::TestWithParam<IntegratorKind> {
  protected:
   IntegratorKind kind() const { return GetParam(); }
   bool photon() const { return GetParam() == IntegratorKind::photon; }
-  const char* integrator_name() const { return photon() ? "photon" : "path"; }
-  // The path tracer's samples per point, or the photon integrator's passes.
-  std::uint64_t samples(std::uint64_t path, std::uint64_t photon_passes) const { return photon() ? photon_passes : path; }
+  bool sppm() const { return GetParam() == IntegratorKind::sppm; }
+  bool pass_based() const { return GetParam() != IntegratorKind::path; }
+  const char* integrator_name() const { return photon() ? "photon" : sppm() ? "sppm" : "path"; }
+  // The path tracer's samples per point, or the pass-based integrators' passes.
+  std::uint64_t samples(std::uint64_t path, std::uint64_t photon_passes) const { return pass_based() ? photon_passes : path; }
 };
 
 }  // namespace candela::test
