@@ -245,6 +245,19 @@ RenderStats SppmIntegrator::render(const PerspectiveCamera& camera, const Render
           film.add_sample(x, y, finish(samples[p], points), samples[p].lambda);
         }
     });
+    {
+      SppmPassMemory m;
+      m.visible_points = points.size();
+      m.bytes_per_visible_point = sizeof(VisiblePoint);
+      // With the grid's build inputs (positions and radii, alive while the photons are traced).
+      m.visible_point_bytes = points.capacity() * sizeof(VisiblePoint) + points.size() * (sizeof(glm::vec3) + sizeof(float));
+      // found (per pixel, freed before the photons) peaks with points; samples and slot live all along.
+      m.per_pixel_bytes = samples.capacity() * sizeof(PassSample) + slot.capacity() * sizeof(std::int32_t) +
+                          pixels * sizeof(std::optional<VisiblePoint>);
+      m.grid_bytes = grid.bytes();
+      std::lock_guard lock(memory_mutex_);
+      if (pass == 0 || m.total() > memory_.total()) memory_ = m;
+    }
     stats.rays += RayCounts{camera_rays.load(), bounce_rays.load() + photon_rays, shadow_rays.load(), 0};
     ++stats.passes_completed;
     stats.paths += pixels;

@@ -20,10 +20,24 @@
 // its standard error is the spread of the passes; probes also report a bias
 // estimate (progressive_bias.h). Images: stderr.Y is the noise only.
 
+#include <cstddef>
+#include <mutex>
+
 #include "integrators/integrator.h"
 #include "integrators/sppm_settings.h"
 
 namespace candela {
+
+// What one image pass holds (the largest pass of the latest render): the visible points, the per-pixel arrays and
+// the grid. The film is the caller's and not counted.
+struct SppmPassMemory {
+  std::size_t visible_points = 0;
+  std::size_t bytes_per_visible_point = 0;  // sizeof the stored point
+  std::size_t visible_point_bytes = 0;      // the points' array (capacity) and the grid's build inputs
+  std::size_t per_pixel_bytes = 0;          // every per-pixel array of the pass (capacity)
+  std::size_t grid_bytes = 0;               // VisiblePointGrid::bytes()
+  std::size_t total() const { return visible_point_bytes + per_pixel_bytes + grid_bytes; }
+};
 
 class SppmIntegrator final : public Integrator {
  public:
@@ -38,11 +52,18 @@ class SppmIntegrator final : public Integrator {
   ProbeRun measure(const std::vector<ProbeDescription>& probes, const ProbeRunSettings& settings) const override;
 
   float probe_initial_radius() const { return probe_radius_; }
+  // The latest render's pass working set (for benchmarks).
+  SppmPassMemory last_pass_memory() const {
+    std::lock_guard lock(memory_mutex_);
+    return memory_;
+  }
 
  private:
   const Scene& scene_;
   SppmSettings settings_;
   float probe_radius_;
+  mutable std::mutex memory_mutex_;
+  mutable SppmPassMemory memory_;
 };
 
 }  // namespace candela

@@ -1,0 +1,156 @@
+// Stochastic progressive photon mapping's cost (integrators/sppm_integrator.h):
+//   * BM_SppmCornellBox: the Cornell box at 512x512, max depth 5, a few passes (photons per pass: the pixel count):
+//     visible points (samples) per CPU-second, all threads' CPU time; the process's peak RSS and the integrator's
+//     own per-pass working set (visible points, per-pixel arrays, grid) plus the film. pbrt-v4's SPPM on this
+//     machine class: about 0.135 M samples per CPU-second and 198 MiB (the ratios are ours over those).
+//   * BM_<Case>To1Percent<Integrator>: the two caustic probes of tests/integrators/photon_integrator_test.cpp (a spot
+//     light seen in a plane mirror, and through a glass slab), measured to a 1 % total error with sppm (it stops on
+//     sqrt(se^2 + bias^2 + se_bias^2)) and to a 1 % standard error with photon (its stopping rule counts no bias):
+//     wall time, passes, the estimate against the exact value.
+//
+// Run: build/bench/candela_sppm_bench --benchmark_counters_tabular=true
+
+#include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
+
+#include <cmath>
+#include <memory>
+
+#include "bench/bench_support.h"
+#include "integrators/film.h"
+#include "integrators/integrator_plan.h"
+#include "integrators/sppm_integrator.h"
+#include "scenes/scene_loader.h"
+
+namespace candela::bench {
+namespace {
+
+constexpr double kPbrtSamplesPerCpuSecond = 0.135e6;
+constexpr double kPbrtPeakMiB = 198.0;
+constexpr double kMiB = 1024.0 * 1024.0;
+
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) * 1024.0 / kMiB;  // ru_maxrss: KiB on Linux
+}
+
+void BM_SppmCornellBox(benchmark::State& state) {
+  const CornellBox& box = cornell_box();
+  SppmSettings s;
+  s.max_depth = kMaxDepth;
+  const SppmIntegrator integrator(*box.scene, s);
+  RenderSettingsResolved r = bench_settings(0);
+  r.spp = static_cast<int>(state.range(0));
+  double cpu = 0.0;
+  std::uint64_t samples = 0;
+  for (auto _ : state) {
+    Film film(kSize, kSize);
+    const double c0 = process_cpu_seconds();
+    const RenderStats stats = integrator.render(box.camera, r, film, {});
+    cpu += process_cpu_seconds() - c0;
+    samples += stats.paths;
+    benchmark::DoNotOptimize(film.samples(0, 0));
+  }
+  const SppmPassMemory m = integrator.last_pass_memory();
+  // The film: 40 bytes per pixel (XYZ and Y^2 sums, count), no spectral bins, no splats.
+  const double film_bytes = static_cast<double>(kSize) * kSize * 40.0;
+  const double rate = static_cast<double>(samples) / cpu;
+  state.counters["samples_per_cpu_s"] = rate;
+  state.counters["ratio_to_pbrt"] = rate / kPbrtSamplesPerCpuSecond;
+  state.counters["peak_rss_MiB"] = peak_rss_mib();
+  state.counters["rss_ratio_to_pbrt"] = peak_rss_mib() / kPbrtPeakMiB;
+  state.counters["visible_points"] = static_cast<double>(m.visible_points);
+  state.counters["bytes_per_vp"] = static_cast<double>(m.bytes_per_visible_point);
+  state.counters["pass_MiB"] = (static_cast<double>(m.total()) + film_bytes) / kMiB;
+  state.counters["vp_MiB"] = static_cast<double>(m.visible_point_bytes) / kMiB;
+  state.counters["pixel_MiB"] = static_cast<double>(m.per_pixel_bytes) / kMiB;
+  state.counters["grid_MiB"] = static_cast<double>(m.grid_bytes) / kMiB;
+}
+BENCHMARK(BM_SppmCornellBox)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+// tests/integrators/photon_integrator_test.cpp, cases 1 and 2.
+const char* kMirror = R"({
+  "render": {"max_depth": 8},
+  "materials": {"mirror": {"type": "mirror", "reflectance": 1}, "black": {"type": "lambert", "reflectance": 0}},
+  "shapes": [{"type": "rectangle", "corner": [-5, 0, 5], "edge1": [10, 0, 0], "edge2": [0, 0, -10], "material": "mirror"},
+             {"type": "rectangle", "corner": [-0.5, 1, -0.5], "edge1": [1, 0, 0], "edge2": [0, 0, 1], "material": "black"}],
+  "lights": [{"type": "spot", "position": [2, 2.6, 0], "direction": [-1.4444444, -2.6, 0], "cone_angle": 10,
+              "spectrum": "A", "intensity": 1000}],
+  "probes": [{"name": "plate", "type": "illuminance", "position": [0, 1, 0], "normal": [0, -1, 0]}]})";
+
+const char* kSlab = R"({
+  "render": {"max_depth": 16},
+  "materials": {"glass": {"type": "dielectric", "ior": 1.5}, "black": {"type": "lambert", "reflectance": 0}},
+  "shapes": [{"type": "rectangle", "corner": [-2, 0.8, 2], "edge1": [4, 0, 0], "edge2": [0, 0, -4], "material": "glass"},
+             {"type": "rectangle", "corner": [-2, 0.5, -2], "edge1": [4, 0, 0], "edge2": [0, 0, 4], "material": "glass"},
+             {"type": "rectangle", "corner": [-1, 0, 1], "edge1": [2, 0, 0], "edge2": [0, 0, -2], "material": "black"}],
+  "lights": [{"type": "spot", "position": [0, 2, 0], "direction": [0, -1, 0], "cone_angle": 10,
+              "spectrum": "A", "intensity": 1000}],
+  "probes": [{"name": "floor", "type": "illuminance", "position": [0, 0, 0], "normal": [0, 1, 0]}]})";
+
+double mirror_exact() {
+  const double d2 = 4.0 + 3.6 * 3.6;
+  return 1000.0 * (3.6 / std::sqrt(d2)) / d2;
+}
+
+double slab_exact() {
+  const double n = 1.5, t = 0.3, D = 2.0, R = std::pow((n - 1) / (n + 1), 2);
+  double exact = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    const double shift = (2 * k + 1) * t * (1 - 1 / n);
+    exact += 1000.0 * (1 - R) * (1 - R) * std::pow(R, 2 * k) / ((D - shift) * (D - shift));
+  }
+  return exact;
+}
+
+void to_1_percent(benchmark::State& state, const char* json, double exact, IntegratorKind kind) {
+  const SceneDescription d = parse_scene(json, "caustic.json");
+  const auto scene = Scene::build(d);
+  IntegratorSettings settings;
+  settings.kind = kind;
+  settings.path.max_depth = settings.photon.max_depth = settings.sppm.max_depth = d.render.max_depth;
+  const IntegratorPlan plan = plan_integrator(*scene, settings);
+  const auto integrator = make_integrator(*scene, settings, plan);
+  ProbeRun run;
+  double cpu = 0.0;
+  for (auto _ : state) {
+    ProbeRunSettings s;
+    s.rel_error = 0.01;
+    s.samples = 4;  // passes at least
+    s.max_samples = 1 << 16;
+    s.time_limit_s = 300.0;
+    const double c0 = process_cpu_seconds();
+    run = integrator->measure(d.probes, s);
+    cpu += process_cpu_seconds() - c0;
+  }
+  const auto& r = run.probes[0].points[0];
+  const double se = r.photopic.standard_error();
+  state.counters["lux"] = r.photopic.mean();
+  state.counters["exact"] = exact;
+  state.counters["rel_dev"] = (r.photopic.mean() - exact) / exact;
+  state.counters["rel_se"] = se / exact;
+  if (kind == IntegratorKind::sppm) {
+    const double b = r.photopic_bias.bias(), sb = r.photopic_bias.bias_standard_error();
+    state.counters["rel_bias_est"] = b / exact;
+    state.counters["rel_total"] = std::sqrt(se * se + b * b + sb * sb) / exact;
+  }
+  state.counters["passes"] = static_cast<double>(r.photopic.count());
+  state.counters["converged"] = run.converged ? 1 : 0;
+  state.counters["seconds"] = run.total_time_s;
+  state.counters["cpu_s"] = cpu / static_cast<double>(state.iterations());
+}
+void BM_MirrorTo1PercentSppm(benchmark::State& state) { to_1_percent(state, kMirror, mirror_exact(), IntegratorKind::sppm); }
+void BM_MirrorTo1PercentPhoton(benchmark::State& state) { to_1_percent(state, kMirror, mirror_exact(), IntegratorKind::photon); }
+void BM_SlabTo1PercentSppm(benchmark::State& state) { to_1_percent(state, kSlab, slab_exact(), IntegratorKind::sppm); }
+void BM_SlabTo1PercentPhoton(benchmark::State& state) { to_1_percent(state, kSlab, slab_exact(), IntegratorKind::photon); }
+BENCHMARK(BM_MirrorTo1PercentSppm)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_MirrorTo1PercentPhoton)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_SlabTo1PercentSppm)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_SlabTo1PercentPhoton)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
+}  // namespace candela::bench
+
+BENCHMARK_MAIN();
