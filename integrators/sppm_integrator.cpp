@@ -6,7 +6,6 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numbers>
-#include <optional>
 #include <sstream>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -37,37 +36,66 @@ std::string number(double v) {
   return s.str();
 }
 
-// A visible point of one pass: where photons are gathered for one sample.
+// A visible point of one pass, as the photons' splat reads and writes it: 88 bytes, the normal test's data in the
+// first 16. Its position and radius are the grid's inputs and kept apart (PassPoints); the path's throughput to it
+// is the sample's (PassSample::weight), read only when the pass is finished. Its wavelengths are the pass's, or
+// the pass's with the secondaries terminated (a dispersive event on the way): one flag.
 struct VisiblePoint {
-  glm::vec3 position{0.0f}, normal{0.0f};  // normal: geometric, on the side the sample looks from
+  glm::vec3 normal{0.0f};            // geometric, on the side the sample looks from
+  std::uint32_t hero_only = 0;       // 1: the sample's wavelengths had their secondaries terminated
   Frame frame;
   glm::vec3 wo{0.0f};
   const Bsdf* bsdf = nullptr;  // null: an irradiance point (a probe on a surface)
-  SampledSpectrum weight{1.0f};
-  SampledWavelengths lambda;
-  float radius = 0.0f;
   std::array<float, kSpectrumSamples> tau{};  // sum of f Phi, added atomically by the photon threads
 };
+static_assert(sizeof(VisiblePoint) <= 88, "VisiblePoint grew");
 
 // One sample of a pass: what it gathered on its way (emission, direct light) and its visible point, if any.
 struct PassSample {
   SampledSpectrum partial{0.0f};
+  SampledSpectrum weight{1.0f};  // the path's throughput to its visible point
   SampledWavelengths lambda;
-  std::int32_t visible = -1;
+  std::int32_t visible = -1;     // its slot in PassPoints, if it has a visible point
+};
+
+// The visible points of a pass, one slot per sample (slot i is sample i's, used or not), kept from pass to pass so
+// that nothing is reallocated: a pass's memory is its sample count times (sizeof(VisiblePoint) + 16 bytes) plus
+// the grid. A slot without a visible point has radius 0, which the grid leaves out.
+struct PassPoints {
+  std::vector<VisiblePoint> points;
+  std::vector<glm::vec3> positions;
+  std::vector<float> radii;
+  void resize(std::size_t n) {
+    points.resize(n);
+    positions.resize(n);
+    radii.resize(n);
+  }
+  std::size_t bytes() const {
+    return points.capacity() * sizeof(VisiblePoint) + positions.capacity() * sizeof(glm::vec3) +
+           radii.capacity() * sizeof(float);
+  }
+  // Sample i's visible point; its radius is set by the caller.
+  void set(std::size_t i, const glm::vec3& position, const VisiblePoint& v) {
+    points[i] = v;
+    positions[i] = position;
+  }
+};
+
+// What trace_to_visible found. distance: the path length to the visible point (for pixel footprints).
+struct Traced {
+  SampledSpectrum partial{0.0f};
+  SampledSpectrum weight{1.0f};
+  glm::vec3 position{0.0f};
+  VisiblePoint visible;
+  bool found = false;
+  float distance = 0.0f;
 };
 
 // Follows ray through specular events to its first non-specular point: emission met on the way (from the first
 // hit on when first_emission, else only after a specular event), next-event estimation there, and the visible
-// point. distance: the path length to it (for pixel footprints).
-struct Traced {
-  SampledSpectrum partial{0.0f};
-  std::optional<VisiblePoint> visible;
-  float distance = 0.0f;
-};
-
-Traced trace_to_visible(const Scene& scene, Ray ray, SampledWavelengths& lambda, SampleStream& stream, int max_depth,
-                        bool first_emission, RayCounts& counts) {
-  Traced t;
+// point.
+void trace_to_visible(const Scene& scene, Ray ray, SampledWavelengths& lambda, SampleStream& stream, int max_depth,
+                      bool first_emission, RayCounts& counts, Traced& t) {
   SampledSpectrum beta(1.0f);
   for (int depth = 0; depth <= max_depth; ++depth) {
     ++counts.bounce;
@@ -96,29 +124,37 @@ Traced trace_to_visible(const Scene& scene, Ray ray, SampledWavelengths& lambda,
     }
     const ShadingPoint sp{&*hit, binding.bsdf, frame, wo};
     t.partial += beta * estimate_direct_light(scene, sp, lambda, stream, DirectLightWeighting::unit, counts);
-    VisiblePoint v;
-    v.position = hit->position;
+    VisiblePoint& v = t.visible;
     v.normal = glm::dot(hit->geometric_normal, -ray.direction) >= 0.0f ? hit->geometric_normal : -hit->geometric_normal;
+    v.hero_only = lambda.secondary_terminated() ? 1u : 0u;
     v.frame = frame;
     v.wo = wo;
     v.bsdf = binding.bsdf;
-    v.weight = beta;
-    v.lambda = lambda;
-    t.visible = v;
+    t.position = hit->position;
+    t.weight = beta;
+    t.found = true;
     break;
   }
-  return t;
 }
 
+// A pass's wavelengths as its visible points hold them (VisiblePoint::hero_only).
+struct PassLambda {
+  SampledWavelengths full, hero;
+  explicit PassLambda(const SampledWavelengths& lambda) : full(lambda), hero(lambda) { hero.terminate_secondary(); }
+  const SampledWavelengths& of(const VisiblePoint& v) const { return v.hero_only ? hero : full; }
+};
+
 // Adds every photon of a block to the visible points within their radius.
-void splat(std::span<const Photon> photons, const VisiblePointGrid& grid, std::vector<VisiblePoint>& points) {
+void splat(std::span<const Photon> photons, const VisiblePointGrid& grid, std::vector<VisiblePoint>& points,
+           const PassLambda& lambdas) {
   for (const Photon& ph : photons) {
     const glm::vec3 incoming = ph.incoming(), n = ph.normal();
     grid.for_each_near(ph.position, [&](std::uint32_t j) {
       VisiblePoint& v = points[j];
       if (glm::dot(n, v.normal) < kNormalCosine || glm::dot(incoming, v.normal) <= 0.0f) return;
-      SampledSpectrum value = photon_power_at(ph, v.lambda);
-      if (v.bsdf) value *= v.bsdf->eval(v.wo, v.frame.to_local(incoming), v.lambda);
+      const SampledWavelengths& lambda = lambdas.of(v);
+      SampledSpectrum value = photon_power_at(ph, lambda);
+      if (v.bsdf) value *= v.bsdf->eval(v.wo, v.frame.to_local(incoming), lambda);
       for (int i = 0; i < kSpectrumSamples; ++i)
         if (value[i] != 0.0f) std::atomic_ref<float>(v.tau[static_cast<std::size_t>(i)]).fetch_add(value[i], std::memory_order_relaxed);
     });
@@ -126,25 +162,24 @@ void splat(std::span<const Photon> photons, const VisiblePointGrid& grid, std::v
 }
 
 // The photons of a pass into the visible points (through the grid); returns the rays the photons cast.
-std::uint64_t gather_photons(const Scene& scene, std::vector<VisiblePoint>& points, std::uint64_t photons, int max_depth,
+std::uint64_t gather_photons(const Scene& scene, PassPoints& pp, std::uint64_t photons, int max_depth,
                              const SampledWavelengths& lambda, std::uint64_t seed, std::uint64_t pass,
                              VisiblePointGrid& grid) {
-  std::vector<glm::vec3> positions(points.size());
-  std::vector<float> radii(points.size());
-  for (std::size_t j = 0; j < points.size(); ++j) positions[j] = points[j].position, radii[j] = points[j].radius;
-  grid.build(positions, radii);
+  grid.build(pp.positions, pp.radii);
+  const PassLambda lambdas(lambda);
   PhotonTraceStats stats;
   for_each_photon_block(
       scene, PhotonMapKind::indirect, photons, max_depth, lambda, seed, pass,
-      [&](std::span<const Photon> block) { splat(block, grid, points); }, stats);
+      [&](std::span<const Photon> block) { splat(block, grid, pp.points, lambdas); }, stats);
   return stats.rays;
 }
 
-SampledSpectrum finish(const PassSample& s, const std::vector<VisiblePoint>& points) {
+SampledSpectrum finish(const PassSample& s, const PassPoints& pp) {
   if (s.visible < 0) return s.partial;
-  const VisiblePoint& v = points[static_cast<std::size_t>(s.visible)];
-  const float area = kPi * v.radius * v.radius;
-  return s.partial + v.weight * SampledSpectrum(v.tau) / area;
+  const std::size_t i = static_cast<std::size_t>(s.visible);
+  const float radius = pp.radii[i];
+  const float area = kPi * radius * radius;
+  return s.partial + s.weight * SampledSpectrum(pp.points[i].tau) / area;
 }
 
 }  // namespace
@@ -189,8 +224,8 @@ RenderStats SppmIntegrator::render(const PerspectiveCamera& camera, const Render
       glm::dot(camera.generate_ray(centre).direction, camera.generate_ray(centre + glm::vec2(1.0f, 0.0f)).direction),
       -1.0f, 1.0f));
   std::vector<PassSample> samples(pixels);
-  std::vector<VisiblePoint> points;
-  std::vector<std::int32_t> slot(pixels);
+  PassPoints points;
+  points.resize(pixels);
   VisiblePointGrid grid;
   for (int pass = 0; pass < settings.spp; ++pass) {
     if (pass > 0 && ((control.cancel && control.cancel->load()) ||
@@ -200,7 +235,6 @@ RenderStats SppmIntegrator::render(const PerspectiveCamera& camera, const Render
     }
     const SampledWavelengths lambda = pass_wavelengths(settings.seed, static_cast<std::uint64_t>(pass));
     const float scale = static_cast<float>(std::sqrt(progressive_radius2_scale(static_cast<std::uint64_t>(pass), settings_.alpha)));
-    std::vector<std::optional<VisiblePoint>> found(pixels);
     std::atomic<std::uint64_t> camera_rays{0}, bounce_rays{0}, shadow_rays{0};
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
       RayCounts rays;
@@ -213,29 +247,28 @@ RenderStats SppmIntegrator::render(const PerspectiveCamera& camera, const Render
         ray.origin = cr.origin;
         ray.direction = cr.direction;
         ++rays.camera;
-        Traced t = trace_to_visible(scene_, ray, l, stream, settings_.max_depth, true, rays);
+        Traced t;
+        trace_to_visible(scene_, ray, l, stream, settings_.max_depth, true, rays, t);
         --rays.bounce;  // the first segment was the camera ray
-        samples[p].partial = t.partial;
-        samples[p].lambda = l;
-        if (t.visible) {
-          t.visible->radius = settings_.initial_radius_pixels * pixel_angle * t.distance * scale;
-          found[p] = std::move(t.visible);
+        PassSample& s = samples[p];
+        s.partial = t.partial;
+        s.lambda = l;
+        s.visible = -1;
+        points.radii[p] = 0.0f;
+        if (t.found) {
+          const float radius = settings_.initial_radius_pixels * pixel_angle * t.distance * scale;
+          if (radius > 0.0f) {
+            s.visible = static_cast<std::int32_t>(p);
+            s.weight = t.weight;
+            points.set(p, t.position, t.visible);
+            points.radii[p] = radius;
+          }
         }
       }
       camera_rays.fetch_add(rays.camera, std::memory_order_relaxed);
       bounce_rays.fetch_add(rays.bounce, std::memory_order_relaxed);
       shadow_rays.fetch_add(rays.shadow, std::memory_order_relaxed);
     });
-    points.clear();
-    for (std::size_t p = 0; p < pixels; ++p) {
-      samples[p].visible = -1;
-      if (found[p] && found[p]->radius > 0.0f) {
-        samples[p].visible = static_cast<std::int32_t>(points.size());
-        points.push_back(*found[p]);
-      }
-    }
-    found.clear();
-    found.shrink_to_fit();
     const std::uint64_t photon_rays = gather_photons(scene_, points, photons, settings_.max_depth, lambda, settings.seed,
                                                      static_cast<std::uint64_t>(pass), grid);
     tbb::parallel_for(tbb::blocked_range<int>(0, h, 8), [&](const tbb::blocked_range<int>& rows) {
@@ -247,13 +280,10 @@ RenderStats SppmIntegrator::render(const PerspectiveCamera& camera, const Render
     });
     {
       SppmPassMemory m;
-      m.visible_points = points.size();
+      m.visible_points = grid.size();
       m.bytes_per_visible_point = sizeof(VisiblePoint);
-      // With the grid's build inputs (positions and radii, alive while the photons are traced).
-      m.visible_point_bytes = points.capacity() * sizeof(VisiblePoint) + points.size() * (sizeof(glm::vec3) + sizeof(float));
-      // found (per pixel, freed before the photons) peaks with points; samples and slot live all along.
-      m.per_pixel_bytes = samples.capacity() * sizeof(PassSample) + slot.capacity() * sizeof(std::int32_t) +
-                          pixels * sizeof(std::optional<VisiblePoint>);
+      m.visible_point_bytes = points.bytes();  // a slot per pixel, with the grid's inputs
+      m.per_pixel_bytes = samples.capacity() * sizeof(PassSample);
       m.grid_bytes = grid.bytes();
       std::lock_guard lock(memory_mutex_);
       if (pass == 0 || m.total() > memory_.total()) memory_ = m;
@@ -285,7 +315,8 @@ ProbeRun SppmIntegrator::measure(const std::vector<ProbeDescription>& probes, co
   // Sample j of point k: samples[k * (m + 1) + j]; j = m is a surface probe's own irradiance point.
   const std::size_t per_point = static_cast<std::size_t>(m) + 1;
   std::vector<PassSample> samples(points.size() * per_point);
-  std::vector<VisiblePoint> visible;
+  PassPoints visible;
+  visible.resize(samples.size());
   for (std::uint64_t pass = 0; pass < max_passes; ++pass) {
     if (pass > 0 && ((settings.cancel && settings.cancel->load()) ||
                      (settings.time_limit_s > 0.0 && elapsed() > settings.time_limit_s))) {
@@ -295,7 +326,6 @@ ProbeRun SppmIntegrator::measure(const std::vector<ProbeDescription>& probes, co
     const SampledWavelengths lambda = pass_wavelengths(settings.seed, pass);
     const double t = progressive_radius2_scale(pass, settings_.alpha);
     const float radius = probe_radius_ * static_cast<float>(std::sqrt(t));
-    std::vector<std::optional<VisiblePoint>> found(samples.size());
     tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t k) {
       const ProbePoint& q = points[k];
       RayCounts counts;
@@ -306,6 +336,7 @@ ProbeRun SppmIntegrator::measure(const std::vector<ProbeDescription>& probes, co
         SampleStream stream(settings.seed, key, pass * static_cast<std::uint64_t>(m) + static_cast<std::uint64_t>(j));
         SampledWavelengths l = lambda;
         s.partial = SampledSpectrum(0.0f);
+        s.visible = -1;
         Ray ray;
         bool trace = true;
         if (q.luminance) {
@@ -341,37 +372,35 @@ ProbeRun SppmIntegrator::measure(const std::vector<ProbeDescription>& probes, co
           }
         }
         if (trace) {
-          Traced tr = trace_to_visible(scene_, ray, l, stream, settings_.max_depth, q.luminance, counts);
+          Traced tr;
+          trace_to_visible(scene_, ray, l, stream, settings_.max_depth, q.luminance, counts, tr);
           const float factor = q.luminance ? 1.0f : kPi;
           s.partial += tr.partial * factor;
-          if (tr.visible) {
-            tr.visible->weight *= factor;
-            tr.visible->radius = radius;
-            found[k * per_point + static_cast<std::size_t>(j)] = std::move(tr.visible);
+          if (tr.found) {
+            const std::size_t i = k * per_point + static_cast<std::size_t>(j);
+            s.visible = static_cast<std::int32_t>(i);
+            s.weight = tr.weight * factor;
+            visible.set(i, tr.position, tr.visible);
           }
         }
         s.lambda = l;
+        visible.radii[k * per_point + static_cast<std::size_t>(j)] = s.visible >= 0 ? radius : 0.0f;
       }
       PassSample& own = samples[k * per_point + static_cast<std::size_t>(m)];
       own.partial = SampledSpectrum(0.0f);
       own.lambda = lambda;
+      own.visible = -1;
+      const std::size_t i = k * per_point + static_cast<std::size_t>(m);
+      visible.radii[i] = 0.0f;
       if (surface[k]) {
         VisiblePoint v;
-        v.position = q.position;
         v.normal = q.normal;
-        v.lambda = lambda;
-        v.radius = radius;
-        found[k * per_point + static_cast<std::size_t>(m)] = v;
+        own.visible = static_cast<std::int32_t>(i);
+        own.weight = SampledSpectrum(1.0f);
+        visible.set(i, q.position, v);
+        visible.radii[i] = radius;
       }
     });
-    visible.clear();
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      samples[i].visible = -1;
-      if (found[i]) {
-        samples[i].visible = static_cast<std::int32_t>(visible.size());
-        visible.push_back(*found[i]);
-      }
-    }
     gather_photons(scene_, visible, photons, settings_.max_depth, lambda, settings.seed, pass, grid);
     bool all_converged = true;
     for (std::size_t k = 0; k < points.size(); ++k) {
