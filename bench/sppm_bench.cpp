@@ -9,6 +9,12 @@
 //     wall time, passes, the estimate against the exact value.
 //
 // Run: build/bench/candela_sppm_bench --benchmark_counters_tabular=true
+//
+// Measured (2 cores, shared with other work, so noisy): Cornell box, 4 passes, 0.35-0.44 M samples per CPU-second
+// (2.6-3.2x pbrt-v4's figure), peak RSS 84 MiB (0.42x), pass working set 59 MiB with the film (88-byte visible
+// points). Before the per-sample slots (commit 6f959aa), alternated in one session: 0.267 M against 0.349 M (1.31x),
+// 152-byte points, peak 137 MiB, pass 111 MiB. To 1 %: mirror, sppm 113 passes 5.4 s, photon 28 passes 3.7 s;
+// slab, sppm 126 passes 13.9 s, photon 4 passes 0.9 s, but 3.8 % low (photon stops on the standard error alone).
 
 #include <benchmark/benchmark.h>
 
