@@ -139,5 +139,98 @@ TEST(SppmProbe, GlassSlabIntervalCoverage) {
   check_coverage(kSlab, slab_exact(), "slab", s, 16);
 }
 
+
+// 2. Consistency: the error against the exact value falls as N^-1/3 (alpha = 2/3). A spot light (1000 cd, 60
+//    degree cone) 0.3 m above a mirror floor, aimed down; a black plate 0.6 m up, facing down, sees its image at
+//    h = 0.9 m: E0 = I / h^2 on the axis. Photons gathered within radius r average E over the disk:
+//    E_r = (2 I h / r^2) (1 / h - 1 / sqrt(h^2 + r^2)), exactly (no second-order model needed), so with r_1 = 0.3 m
+//    pass 1 reads 7.6 % low: bias and noise are of the same size and the test has power against a radius that
+//    does not shrink (bias constant: the error would level off) or shrinks too fast (noise ~ N^-alpha/2 with a larger
+//    alpha... the fitted slope moves). Over 4, 16, 64, 256 passes the exact radius sequence gives local slopes
+//    between -0.352 (noise alone: sqrt(sum 1/t_i) / N) and the disk bias's own (computed below, -0.267; both
+//    are -1/3 only asymptotically). The tolerance: with S seeds and errors e = b + noise (noise sd s), the mean of
+//    e^2 has variance (4 b^2 s^2 + 2 s^4) / S, so ln RMS has standard error
+//    sqrt(4 b^2 s^2 + 2 s^4) / (2 (b^2 + s^2) sqrt(S)): 1 / sqrt(2 S) for pure noise, less when the bias dominates
+//    (b and s estimated per N from the seeds' mean and spread); the least-squares slope over x = ln N then has
+//    standard error sqrt(sum w_i^2 sigma_i^2), w_i = (x_i - mean x) / sum (x - mean x)^2; allowed: the model range
+//    widened by 3 of those. Measured (16 seeds): RMS 7.1, 3.6, 3.4, 2.2 %, almost all bias.
+const char* kNearMirror = R"({
+    "render": {"max_depth": 8},
+    "materials": {"mirror": {"type": "mirror", "reflectance": 1}, "black": {"type": "lambert", "reflectance": 0}},
+    "shapes": [{"type": "rectangle", "corner": [-5, 0, 5], "edge1": [10, 0, 0], "edge2": [0, 0, -10], "material": "mirror"},
+               {"type": "rectangle", "corner": [-1, 0.6, -1], "edge1": [2, 0, 0], "edge2": [0, 0, 2], "material": "black"}],
+    "lights": [{"type": "spot", "position": [0, 0.3, 0], "direction": [0, -1, 0], "cone_angle": 60,
+                "spectrum": "A", "intensity": 1000}],
+    "probes": [{"name": "plate", "type": "illuminance", "position": [0, 0.6, 0], "normal": [0, -1, 0]}]
+  })";
+
+TEST(SppmProbe, ErrorFallsAsNToTheMinusOneThird) {
+  constexpr double kI = 1000.0, kH = 0.9, kR1 = 0.3, kAlpha = 2.0 / 3.0;
+  const double exact = kI / (kH * kH);
+  const auto disk = [&](double r) { return 2.0 * kI * kH / (r * r) * (1.0 / kH - 1.0 / std::sqrt(kH * kH + r * r)); };
+  const std::vector<std::uint64_t> ns = {4, 16, 64, 256};
+  constexpr int kSeeds = 16;
+  SppmSettings s;
+  s.photons = 2'000;
+  s.probe_samples = 1;
+  s.initial_radius_m = static_cast<float>(kR1);
+  s.alpha = kAlpha;
+  std::vector<double> x, y, log_sigma, bias_model, noise_model;
+  double seconds = 0.0;
+  for (std::size_t k = 0; k < ns.size(); ++k) {
+    const std::uint64_t n = ns[k];
+    double bias = 0.0, inv_t = 0.0;
+    for (std::uint64_t p = 0; p < n; ++p) {
+      const double t = progressive_radius2_scale(p, kAlpha);
+      bias += (disk(kR1 * std::sqrt(t)) - exact) / static_cast<double>(n), inv_t += 1.0 / t;
+    }
+    bias_model.push_back(std::abs(bias));
+    noise_model.push_back(std::sqrt(inv_t) / static_cast<double>(n));
+    double sq = 0.0, mean_error = 0.0;
+    RunningStatistics errors;
+    for (int seed = 0; seed < kSeeds; ++seed) {
+      const SppmProbeRun m = measure_sppm(kNearMirror, s, n, 1000 * (k + 1) + static_cast<std::uint64_t>(seed));
+      seconds += m.seconds;
+      const double e = m.run.probes[0].points[0].photopic.mean() - exact;
+      sq += e * e, mean_error += e / kSeeds;
+      errors.add(e);
+    }
+    const double rms = std::sqrt(sq / kSeeds);
+    const double b2 = mean_error * mean_error, s2 = errors.variance();
+    log_sigma.push_back(std::sqrt(4.0 * b2 * s2 + 2.0 * s2 * s2) / (2.0 * (b2 + s2) * std::sqrt(double{kSeeds})));
+    std::printf("N %4llu  rms error %8.3f lx (%.2f %%, ln se %.3f)  mean error %+8.3f  spread %7.3f  disk bias (exact) "
+                "%+8.3f\n",
+                static_cast<unsigned long long>(n), rms, 100.0 * rms / exact, log_sigma.back(), mean_error,
+                std::sqrt(s2), bias);
+    x.push_back(std::log(static_cast<double>(n)));
+    y.push_back(std::log(rms));
+  }
+  const double count = static_cast<double>(x.size());
+  const auto slope_of = [&](const std::vector<double>& v) {
+    double mx = 0.0, my = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) mx += x[i] / count, my += std::log(v[i]) / count;
+    double sxy = 0.0, sxx = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (std::log(v[i]) - my), sxx += (x[i] - mx) * (x[i] - mx);
+    return sxy / sxx;
+  };
+  std::vector<double> rms(y.size());
+  for (std::size_t i = 0; i < y.size(); ++i) rms[i] = std::exp(y[i]);
+  const double slope = slope_of(rms), bias_slope = slope_of(bias_model), noise_slope = slope_of(noise_model);
+  double mx = 0.0, sxx = 0.0;
+  for (double v : x) mx += v / count;
+  for (double v : x) sxx += (v - mx) * (v - mx);
+  double var = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) var += std::pow((x[i] - mx) / sxx * log_sigma[i], 2);
+  const double se = std::sqrt(var);
+  const double lo = std::min(bias_slope, noise_slope) - 3.0 * se, hi = std::max(bias_slope, noise_slope) + 3.0 * se;
+  std::printf("fitted slope %.3f (asymptotic -1/3; model over these N: bias %.3f, noise %.3f; slope se %.3f from %d "
+              "seeds): allowed [%.3f, %.3f]  (%.1f s)\n",
+              slope, bias_slope, noise_slope, se, kSeeds, lo, hi, seconds);
+  EXPECT_GT(slope, lo);
+  EXPECT_LT(slope, hi);
+  EXPECT_LT(slope, -0.1) << "the error does not fall with the passes";
+  EXPECT_LT(hi, -0.1) << "the test has too little power (more seeds)";
+}
+
 }  // namespace
 }  // namespace candela
