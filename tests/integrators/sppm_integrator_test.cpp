@@ -232,5 +232,93 @@ TEST(SppmProbe, ErrorFallsAsNToTheMinusOneThird) {
   EXPECT_LT(hi, -0.1) << "the test has too little power (more seeds)";
 }
 
+
+// ---------------------------------------------------------------------------------------------------------------
+// Images: the Cornell box.
+
+struct Cornell {
+  SceneDescription description;
+  std::unique_ptr<Scene> scene;
+  PerspectiveCamera camera;
+};
+
+Cornell load_cornell(int size) {
+  SceneDescription d = load_scene_file(std::string(CANDELA_SOURCE_DIR) + "/scenes/cornell-box.json");
+  auto scene = Scene::build(d);
+  const auto& c = *d.camera;
+  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, size, size);
+  return {std::move(d), std::move(scene), camera};
+}
+
+RenderSettingsResolved render_settings(int spp, std::uint64_t seed, int threads = 0) {
+  RenderSettingsResolved s;
+  s.spp = spp;
+  s.seed = seed;
+  s.threads = threads;
+  return s;
+}
+
+double y_of(const Film& f, int x, int y) {
+  double v[3];
+  f.xyz(x, y, v);
+  return v[1];
+}
+
+// 5. Determinism across thread counts. Everything random is a function of the seed, but photons are added to the
+//    visible points with atomic float additions whose order follows the threads, so 1 and 2 threads may differ in
+//    the last bits (measured on the 32x32 Cornell box, 3 passes: about 640 of 1024 pixels differ, by at most
+//    9.8e-8 relative, about one float ulp). Reordering the additions of k terms of one sign changes a float sum by
+//    at most 2 (k - 1) 2^-24 of it; a visible point here gathers ~10 photons per pixel footprint over a disk of 2
+//    footprints' radius, k ~ 130, so the tolerance is 2 * 130 * 2^-24 = 1.5e-5 relative; another seed must differ
+//    by far more. (A fix: sum each photon block's contributions separately and merge them in block order.)
+constexpr double kReorderTolerance = 2.0 * 130.0 / 16777216.0;
+TEST(SppmDeterminism, ImageWhateverTheThreadCount) {
+  constexpr int kSize = 32;
+  const Cornell c = load_cornell(kSize);
+  SppmSettings s;
+  s.max_depth = c.description.render.max_depth;
+  const SppmIntegrator sppm(*c.scene, s);
+  Film a(kSize, kSize), b(kSize, kSize), d(kSize, kSize);
+  sppm.render(c.camera, render_settings(3, 7, 1), a, {});
+  sppm.render(c.camera, render_settings(3, 7, 2), b, {});
+  sppm.render(c.camera, render_settings(3, 8, 2), d, {});
+  int same = 0, differ = 0, other_seed = 0;
+  double worst = 0.0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const double ya = y_of(a, x, y), yb = y_of(b, x, y);
+      same += ya == yb;
+      differ += ya != yb;
+      if (ya != yb) worst = std::max(worst, std::abs(ya - yb) / std::max(std::abs(ya), 1e-30));
+      other_seed += ya != y_of(d, x, y);
+    }
+  std::printf("1 against 2 threads: %d of %d pixels identical, worst relative difference %.3g; another seed changes "
+              "%d\n", same, kSize * kSize, worst, other_seed);
+  EXPECT_LE(worst, kReorderTolerance) << differ << " pixels differ";
+  EXPECT_GT(other_seed, kSize * kSize / 2);
+}
+
+TEST(SppmDeterminism, ProbesWhateverTheThreadCount) {
+  SppmSettings s;
+  s.photons = 20'000;
+  s.probe_samples = 4;
+  const SppmProbeRun a = measure_sppm(kSlab, s, 4, 3, 1), b = measure_sppm(kSlab, s, 4, 3, 2),
+                     d = measure_sppm(kSlab, s, 4, 4, 2);
+  const auto& pa = a.run.probes[0].points[0];
+  const auto& pb = b.run.probes[0].points[0];
+  std::printf("slab, 1 thread %.9g +- %.6g (bias %.6g), 2 threads %.9g +- %.6g (bias %.6g), relative difference %.3g\n",
+              pa.photopic.mean(), pa.photopic.standard_error(), pa.photopic_bias.bias(), pb.photopic.mean(),
+              pb.photopic.standard_error(), pb.photopic_bias.bias(),
+              std::abs(pa.photopic.mean() - pb.photopic.mean()) / pa.photopic.mean());
+  const auto near = [](double u, double v) { return std::abs(u - v) <= kReorderTolerance * std::abs(u); };
+  EXPECT_TRUE(near(pa.photopic.mean(), pb.photopic.mean()));
+  EXPECT_TRUE(near(pa.scotopic.mean(), pb.scotopic.mean()));
+  // The passes' spread and the bias fit amplify differences between passes; a few ulps of the passes are still
+  // far below 1e-4 of them.
+  EXPECT_NEAR(pa.photopic.standard_error(), pb.photopic.standard_error(), 1e-4 * pa.photopic.standard_error());
+  EXPECT_NEAR(pa.photopic_bias.bias(), pb.photopic_bias.bias(), 1e-4 * std::abs(pa.photopic_bias.bias()) + 1e-9);
+  EXPECT_NE(pa.photopic.mean(), d.run.probes[0].points[0].photopic.mean());
+}
+
 }  // namespace
 }  // namespace candela
