@@ -320,5 +320,60 @@ TEST(SppmDeterminism, ProbesWhateverTheThreadCount) {
   EXPECT_NE(pa.photopic.mean(), d.run.probes[0].points[0].photopic.mean());
 }
 
+
+// 4. Memory does not grow with the passes: each pass's visible points and photons are dropped before the next. The
+//    128x128 Cornell box with N and 10 N passes, each in a child process (this binary re-run on the hidden test
+//    below, so that earlier tests' allocations do not mask the render's), whose peak resident set wait4 reports.
+//    Allowed: 10 % (measured: see the printed figures).
+TEST(SppmMemory, DISABLED_ChildRendersTheCornellBox) {
+  const char* passes = std::getenv("CANDELA_SPPM_MEMORY_PASSES");
+  ASSERT_NE(passes, nullptr);
+  constexpr int kSize = 128;
+  const Cornell c = load_cornell(kSize);
+  SppmSettings s;
+  s.max_depth = c.description.render.max_depth;
+  const SppmIntegrator sppm(*c.scene, s);
+  Film f(kSize, kSize);
+  const RenderStats stats = sppm.render(c.camera, render_settings(std::atoi(passes), 3), f, {});
+  EXPECT_EQ(stats.passes_completed, std::atoi(passes));
+}
+
+struct ChildPeak {
+  long max_rss_kb = -1;
+  int status = -1;
+};
+
+ChildPeak render_in_child(int passes) {
+  const std::string env = "CANDELA_SPPM_MEMORY_PASSES=" + std::to_string(passes);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    // Only async-signal-safe calls before exec (the parent may run TBB threads).
+    char filter[] = "--gtest_filter=SppmMemory.DISABLED_ChildRendersTheCornellBox";
+    char disabled[] = "--gtest_also_run_disabled_tests";
+    char self[] = "/proc/self/exe";
+    char* argv[] = {self, filter, disabled, nullptr};
+    putenv(const_cast<char*>(env.c_str()));
+    execv(self, argv);
+    _exit(127);
+  }
+  ChildPeak peak;
+  if (pid < 0) return peak;
+  struct rusage usage {};
+  if (wait4(pid, &peak.status, 0, &usage) == pid) peak.max_rss_kb = usage.ru_maxrss;
+  return peak;
+}
+
+TEST(SppmMemory, TenTimesThePassesSamePeakMemory) {
+  constexpr int kPasses = 3;
+  const ChildPeak few = render_in_child(kPasses), many = render_in_child(10 * kPasses);
+  ASSERT_TRUE(WIFEXITED(few.status) && WEXITSTATUS(few.status) == 0) << few.status;
+  ASSERT_TRUE(WIFEXITED(many.status) && WEXITSTATUS(many.status) == 0) << many.status;
+  std::printf("128x128 Cornell box: peak RSS %ld kB after %d passes, %ld kB after %d passes (%+.2f %%)\n",
+              few.max_rss_kb, kPasses, many.max_rss_kb, 10 * kPasses,
+              100.0 * static_cast<double>(many.max_rss_kb - few.max_rss_kb) / static_cast<double>(few.max_rss_kb));
+  ASSERT_GT(few.max_rss_kb, 0);
+  EXPECT_LT(static_cast<double>(many.max_rss_kb), 1.10 * static_cast<double>(few.max_rss_kb));
+}
+
 }  // namespace
 }  // namespace candela
