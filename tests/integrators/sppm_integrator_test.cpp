@@ -375,5 +375,106 @@ TEST(SppmMemory, TenTimesThePassesSamePeakMemory) {
   EXPECT_LT(static_cast<double>(many.max_rss_kb), 1.10 * static_cast<double>(few.max_rss_kb));
 }
 
+
+// 3. SPPM against the path tracer on the 32x32 Cornell box, region by region (as tests/integrators/photon_render_test.cpp
+//    does for the photon integrator). The pixels of one pass share its photons, so per-pixel errors understate a
+//    region's: each pass k is rendered alone into its own film (one pass, its own seed) with the radius pass k of a
+//    progressive run has (initial_radius_pixels 2 sqrt(t_k)), and a region's standard error is the spread of the
+//    per-pass means. Tolerance: 4 combined standard errors plus a one-sided bias allowance (see kLowAllowance).
+struct Region {
+  std::string name;
+  std::vector<int> pixels;  // y * size + x
+};
+
+std::vector<Region> cornell_regions(const Cornell& c, int size) {
+  const int block = size / 4;
+  std::vector<Region> r;
+  for (int by = 0; by < 4; ++by)
+    for (int bx = 0; bx < 4; ++bx) {
+      Region g{"block " + std::to_string(bx) + "," + std::to_string(by), {}};
+      for (int y = block * by; y < block * (by + 1); ++y)
+        for (int x = block * bx; x < block * (bx + 1); ++x) g.pixels.push_back(y * size + x);
+      r.push_back(std::move(g));
+    }
+  const char* names[] = {"floor", "ceiling", "back wall", "red wall", "green wall", "short block", "tall block"};
+  std::vector<Region> surfaces;
+  for (const char* n : names) surfaces.push_back({n, {}});
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const CameraRay cr = c.camera.generate_ray({static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f});
+      Ray ray;
+      ray.origin = cr.origin;
+      ray.direction = cr.direction;
+      const auto hit = c.scene->geometry().intersect(ray);
+      if (hit && hit->shape_index < surfaces.size()) surfaces[hit->shape_index].pixels.push_back(y * size + x);
+    }
+  for (auto& sf : surfaces) r.push_back(std::move(sf));
+  Region whole{"whole image", {}};
+  for (int p = 0; p < size * size; ++p) whole.pixels.push_back(p);
+  r.push_back(std::move(whole));
+  return r;
+}
+
+double region_mean(const Film& f, const Region& r) {
+  double sum = 0.0;
+  for (int p : r.pixels) sum += y_of(f, p % f.width(), p / f.width());
+  return sum / static_cast<double>(r.pixels.size());
+}
+
+double region_standard_error(const Film& f, const Region& r) {
+  double var = 0.0;
+  for (int p : r.pixels) {
+    const double e = f.y_standard_error(p % f.width(), p / f.width());
+    var += e * e;
+  }
+  return std::sqrt(var) / static_cast<double>(r.pixels.size());
+}
+
+int env_int(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v ? std::atoi(v) : fallback;
+}
+
+TEST(SppmRender, CornellBoxRegionsAgreeWithThePathTracer) {
+  constexpr int kSize = 32;
+  const Cornell c = load_cornell(kSize);
+  const auto all = cornell_regions(c, kSize);
+  for (const auto& r : all) ASSERT_GT(r.pixels.size(), 40u) << r.name;
+  // CANDELA_SPPM_CORNELL_PASSES / _SPP: the long run that measured the allowance.
+  const int passes = env_int("CANDELA_SPPM_CORNELL_PASSES", 64), spp = env_int("CANDELA_SPPM_CORNELL_SPP", 512);
+  IntegratorSettings path_settings;
+  path_settings.kind = IntegratorKind::path;
+  path_settings.path.max_depth = c.description.render.max_depth;
+  const auto path = make_integrator(*c.scene, path_settings, plan_integrator(*c.scene, path_settings));
+  Film path_film(kSize, kSize);
+  path->render(c.camera, render_settings(spp, 11), path_film, {});
+  std::vector<RunningStatistics> over_passes(all.size());
+  for (int pass = 0; pass < passes; ++pass) {
+    SppmSettings s;
+    s.max_depth = c.description.render.max_depth;
+    s.initial_radius_pixels =
+        2.0f * static_cast<float>(std::sqrt(progressive_radius2_scale(static_cast<std::uint64_t>(pass), s.alpha)));
+    const SppmIntegrator sppm(*c.scene, s);
+    Film f(kSize, kSize);
+    sppm.render(c.camera, render_settings(1, 100 + static_cast<std::uint64_t>(pass)), f, {});
+    for (std::size_t i = 0; i < all.size(); ++i) over_passes[i].add(region_mean(f, all[i]));
+  }
+  constexpr double kLowAllowance = 0.10, kHighAllowance = 0.02;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const double p = region_mean(path_film, all[i]), sp = region_standard_error(path_film, all[i]);
+    const double q = over_passes[i].mean(), sq = over_passes[i].standard_error();
+    ASSERT_GT(sp, 0.0) << all[i].name;
+    ASSERT_GT(sq, 0.0) << all[i].name;
+    const double sigma = std::sqrt(sp * sp + sq * sq);
+    const double low = 4.0 * sigma + kLowAllowance * p, high = 4.0 * sigma + kHighAllowance * p;
+    std::printf("%-12s %4zu px  path %9.4f +- %7.4f  sppm %9.4f +- %7.4f  diff %+6.2f sigma %+6.2f %% (+- %.2f %%)  "
+                "allowed -%.1f %% .. +%.1f %%\n",
+                all[i].name.c_str(), all[i].pixels.size(), p, sp, q, sq, (q - p) / sigma, 100.0 * (q - p) / p,
+                100.0 * sigma / p, 100.0 * low / p, 100.0 * high / p);
+    EXPECT_GT(q, p - low) << all[i].name << ": sppm " << q << " vs path " << p;
+    EXPECT_LT(q, p + high) << all[i].name << ": sppm " << q << " vs path " << p;
+  }
+}
+
 }  // namespace
 }  // namespace candela
