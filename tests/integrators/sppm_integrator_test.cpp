@@ -476,5 +476,54 @@ TEST(SppmRender, CornellBoxRegionsAgreeWithThePathTracer) {
   }
 }
 
+
+// 3b. SPPM's spectral layer integrates to its own Y, within the 1 nm binning bound of photon_render_test.cpp's
+//     SpectralLayerIntegratesToY: per pixel |K_m sum_b S_b integral_b y-bar - Y| <= K_m sum_b S_b step (max_b y-bar
+//     - min_b y-bar), the bound below 5 % of Y.
+TEST(SppmRender, SpectralLayerIntegratesToY) {
+  constexpr int kSize = 32;
+  const Cornell c = load_cornell(kSize);
+  SppmSettings s;
+  s.max_depth = c.description.render.max_depth;
+  const SppmIntegrator sppm(*c.scene, s);
+  const SpectralBinning bins(360.0, 830.0, 1.0);
+  Film f(kSize, kSize, bins);
+  sppm.render(c.camera, render_settings(3, 21), f, {});
+  std::vector<double> ybar_integral, ybar_range;
+  for (std::size_t b = 0; b < bins.bin_count(); ++b) {
+    const double lo = bins.lower_edge_nm(b), hi = bins.upper_edge_nm(b);
+    ybar_integral.push_back(integrate(cie_y_bar(), lo, hi));
+    double mn = 1e300, mx = -1e300;
+    for (int i = 0; i <= 100; ++i) {
+      const double v = cie_y_bar()(lo + (hi - lo) * i / 100.0);
+      mn = std::min(mn, v), mx = std::max(mx, v);
+    }
+    ybar_range.push_back(mx - mn);
+  }
+  double worst = 0.0, worst_bound = 0.0;
+  int lit = 0, outside = 0, loose = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      double sum = 0.0, bound = 0.0;
+      for (std::size_t b = 0; b < bins.bin_count(); ++b) {
+        const double v = f.spectral(x, y, b);
+        ASSERT_GE(v, 0.0);
+        sum += kKm * v * ybar_integral[b];
+        bound += kKm * v * bins.step_nm() * ybar_range[b];
+      }
+      const double Y = y_of(f, x, y);
+      if (Y <= 0.0) continue;
+      ++lit;
+      worst = std::max(worst, std::abs(sum - Y) / Y), worst_bound = std::max(worst_bound, bound / Y);
+      outside += std::abs(sum - Y) > bound + 1e-5 * Y;
+      loose += bound > 0.05 * Y;
+    }
+  std::printf("sppm spectral sum against Y: worst relative difference %.3g, worst bound %.3g (%d lit pixels)\n", worst,
+              worst_bound, lit);
+  EXPECT_EQ(outside, 0);
+  EXPECT_EQ(loose, 0);
+  EXPECT_GT(lit, kSize * kSize / 2);
+}
+
 }  // namespace
 }  // namespace candela
