@@ -380,7 +380,17 @@ TEST(SppmMemory, TenTimesThePassesSamePeakMemory) {
 //    does for the photon integrator). The pixels of one pass share its photons, so per-pixel errors understate a
 //    region's: each pass k is rendered alone into its own film (one pass, its own seed) with the radius pass k of a
 //    progressive run has (initial_radius_pixels 2 sqrt(t_k)), and a region's standard error is the spread of the
-//    per-pass means. Tolerance: 4 combined standard errors plus a one-sided bias allowance (see kLowAllowance).
+//    per-pass means. Tolerance: 4 combined standard errors plus a one-sided bias allowance, measured:
+//  * SPPM lower. The visible point's disk (2 pixel footprints at pass 1, ~16 cm at 32x32) reaches past the walls'
+//    edges, where no photons arrive, and spans the falloff of the light: measured with 1024 passes against 8192 spp
+//    (CANDELA_SPPM_CORNELL_PASSES / _SPP), 21 of 24 regions lower: blocks -0.4 .. -3.9 % (block 3,3 -3.5 %,
+//    -10 sigma; block 2,3 -3.87 +- 0.91 %), short block -3.85 +- 0.66 %, tall block -2.8 %, floor -1.8 %, back wall
+//    -0.9 %, whole image -0.87 %. Largest plus 2.5 of its standard errors: 6.1 % at 1024 passes (mean t 0.163). The
+//    edge deficit scales with r (mean sqrt t: x1.56 at 64 passes), a curvature bias with r^2 (mean t: x2.42);
+//    taking the larger, 6.1 % x 2.42 = 14.8 %: kLowAllowance 15 %. (At 64 passes measured: worst -12.2 +- 3.6 %,
+//    block 2,3.)
+//  * SPPM higher: measured at most +0.56 +- 0.86 % (red wall): 0.56 + 2.5 x 0.86 = 2.7 %, kHighAllowance 3 %.
+//    Missing indirect light (a third of most regions, more in the shadows) or photons off by 2 fails.
 struct Region {
   std::string name;
   std::vector<int> pixels;  // y * size + x
@@ -459,7 +469,7 @@ TEST(SppmRender, CornellBoxRegionsAgreeWithThePathTracer) {
     sppm.render(c.camera, render_settings(1, 100 + static_cast<std::uint64_t>(pass)), f, {});
     for (std::size_t i = 0; i < all.size(); ++i) over_passes[i].add(region_mean(f, all[i]));
   }
-  constexpr double kLowAllowance = 0.10, kHighAllowance = 0.02;
+  constexpr double kLowAllowance = 0.15, kHighAllowance = 0.03;
   for (std::size_t i = 0; i < all.size(); ++i) {
     const double p = region_mean(path_film, all[i]), sp = region_standard_error(path_film, all[i]);
     const double q = over_passes[i].mean(), sq = over_passes[i].standard_error();
