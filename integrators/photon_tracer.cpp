@@ -103,13 +103,14 @@ std::uint64_t trace_one(const Scene& scene, PhotonMapKind kind, std::uint64_t co
   return rays;
 }
 
-constexpr std::uint64_t kBlock = 4096;
+constexpr std::uint64_t kBlock = kPhotonBlock;
 
 }  // namespace
 
 void for_each_photon_block(const Scene& scene, PhotonMapKind kind, std::uint64_t count, int max_depth,
                            const SampledWavelengths& lambda, std::uint64_t seed, std::uint64_t pass,
-                           const std::function<void(std::span<const Photon>)>& consume, PhotonTraceStats& stats) {
+                           const std::function<void(std::uint64_t, std::span<const Photon>)>& consume,
+                           PhotonTraceStats& stats) {
   const std::uint64_t blocks = (count + kBlock - 1) / kBlock;
   std::atomic<std::uint64_t> rays{0}, stored{0};
   const std::uint64_t key = map_key(kind, pass);
@@ -120,7 +121,7 @@ void for_each_photon_block(const Scene& scene, PhotonMapKind kind, std::uint64_t
       SampleStream stream(seed, key, i);
       r += trace_one(scene, kind, count, max_depth, lambda, stream, part);
     }
-    consume(part);
+    consume(b, part);
     rays.fetch_add(r, std::memory_order_relaxed);
     stored.fetch_add(part.size(), std::memory_order_relaxed);
   });

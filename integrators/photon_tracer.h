@@ -53,11 +53,14 @@ std::vector<Photon> trace_photons(const Scene& scene, PhotonMapKind kind, std::u
                                   const SampledWavelengths& lambda, std::uint64_t seed, std::uint64_t pass,
                                   PhotonTraceStats& stats);
 
-// The same photons, handed to consume block by block (the photons stored by at
-// most 4096 emitted ones, in emission order within a block) from the tracing
-// threads, instead of being kept: memory stays bounded whatever the count.
+// The same photons, handed to consume block by block (block b: the photons
+// stored by emitted photons b * kPhotonBlock up to (b + 1) * kPhotonBlock, in
+// emission order) from the tracing threads, in any order of blocks, instead of
+// being kept: the caller decides what to keep.
+inline constexpr std::uint64_t kPhotonBlock = 4096;
 void for_each_photon_block(const Scene& scene, PhotonMapKind kind, std::uint64_t count, int max_depth,
                            const SampledWavelengths& lambda, std::uint64_t seed, std::uint64_t pass,
-                           const std::function<void(std::span<const Photon>)>& consume, PhotonTraceStats& stats);
+                           const std::function<void(std::uint64_t, std::span<const Photon>)>& consume,
+                           PhotonTraceStats& stats);
 
 }  // namespace candela

@@ -46,7 +46,7 @@ struct VisiblePoint {
   Frame frame;
   glm::vec3 wo{0.0f};
   const Bsdf* bsdf = nullptr;  // null: an irradiance point (a probe on a surface)
-  std::array<float, kSpectrumSamples> tau{};  // sum of f Phi, added atomically by the photon threads
+  std::array<float, kSpectrumSamples> tau{};  // sum of f Phi, added in photon order
 };
 static_assert(sizeof(VisiblePoint) <= 88, "VisiblePoint grew");
 
@@ -144,13 +144,19 @@ struct PassLambda {
   const SampledWavelengths& of(const VisiblePoint& v) const { return v.hero_only ? hero : full; }
 };
 
-// Adds every photon of a block to the visible points within their radius.
-void splat(std::span<const Photon> photons, const VisiblePointGrid& grid, std::vector<VisiblePoint>& points,
-           const PassLambda& lambdas) {
+// What one photon adds to one visible point.
+struct Contribution {
+  std::uint32_t point;
+  std::array<float, kSpectrumSamples> value;
+};
+
+// The contributions of a block of photons to the visible points within their radius, in photon order.
+void splat(std::span<const Photon> photons, const VisiblePointGrid& grid, const std::vector<VisiblePoint>& points,
+           const PassLambda& lambdas, std::vector<Contribution>& out) {
   for (const Photon& ph : photons) {
     const glm::vec3 incoming = ph.incoming(), n = ph.normal();
     grid.for_each_near(ph.position, [&](std::uint32_t j) {
-      VisiblePoint& v = points[j];
+      const VisiblePoint& v = points[j];
       // The normal test alone decides the side: a photon's incoming direction lies in its own surface's front
       // hemisphere, and testing it against the visible point's normal instead would drop grazing photons where
       // the surface curves (a 2 % deficit inside a sphere at r = 0.25 R).
@@ -158,13 +164,15 @@ void splat(std::span<const Photon> photons, const VisiblePointGrid& grid, std::v
       const SampledWavelengths& lambda = lambdas.of(v);
       SampledSpectrum value = photon_power_at(ph, lambda);
       if (v.bsdf) value *= v.bsdf->eval(v.wo, v.frame.to_local(incoming), lambda);
-      for (int i = 0; i < kSpectrumSamples; ++i)
-        if (value[i] != 0.0f) std::atomic_ref<float>(v.tau[static_cast<std::size_t>(i)]).fetch_add(value[i], std::memory_order_relaxed);
+      if (!value.is_black()) out.push_back({j, value.values()});
     });
   }
 }
 
-// The photons of a pass into the visible points (through the grid); returns the rays the photons cast.
+// The photons of a pass into the visible points (through the grid); returns the rays the photons cast. The
+// blocks are traced and looked up in parallel, and their contributions added in block order, so the sums (and
+// the image) do not depend on the thread count; the contributions of a pass are its only extra memory (about
+// 20 bytes per photon and point it reaches).
 std::uint64_t gather_photons(const Scene& scene, PassPoints& pp, std::uint64_t photons, int max_depth,
                              const SampledWavelengths& lambda, std::uint64_t seed, std::uint64_t pass,
                              VisiblePointGrid& grid) {
@@ -172,9 +180,16 @@ std::uint64_t gather_photons(const Scene& scene, PassPoints& pp, std::uint64_t p
   if (grid.empty()) return 0;  // nothing to gather into: no photons needed
   const PassLambda lambdas(lambda);
   PhotonTraceStats stats;
+  std::vector<std::vector<Contribution>> blocks((photons + kPhotonBlock - 1) / kPhotonBlock);
   for_each_photon_block(
       scene, PhotonMapKind::indirect, photons, max_depth, lambda, seed, pass,
-      [&](std::span<const Photon> block) { splat(block, grid, pp.points, lambdas); }, stats);
+      [&](std::uint64_t b, std::span<const Photon> block) { splat(block, grid, pp.points, lambdas, blocks[b]); },
+      stats);
+  for (auto& block : blocks) {
+    for (const Contribution& c : block)
+      for (std::size_t i = 0; i < c.value.size(); ++i) pp.points[c.point].tau[i] += c.value[i];
+    std::vector<Contribution>().swap(block);
+  }
   return stats.rays;
 }
 

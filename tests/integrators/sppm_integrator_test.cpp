@@ -264,14 +264,9 @@ double y_of(const Film& f, int x, int y) {
   return v[1];
 }
 
-// 5. Determinism across thread counts. Everything random is a function of the seed, but photons are added to the
-//    visible points with atomic float additions whose order follows the threads, so 1 and 2 threads may differ in
-//    the last bits (measured on the 32x32 Cornell box, 3 passes: about 640 of 1024 pixels differ, by at most
-//    9.8e-8 relative, about one float ulp). Reordering the additions of k terms of one sign changes a float sum by
-//    at most 2 (k - 1) 2^-24 of it; a visible point here gathers ~10 photons per pixel footprint over a disk of 2
-//    footprints' radius, k ~ 130, so the tolerance is 2 * 130 * 2^-24 = 1.5e-5 relative; another seed must differ
-//    by far more. (A fix: sum each photon block's contributions separately and merge them in block order.)
-constexpr double kReorderTolerance = 2.0 * 130.0 / 16777216.0;
+// 5. Determinism across thread counts: everything random is a function of the seed, and the photons' contributions
+//    are added to the visible points in photon-block order whatever thread traced them, so 1 and 2 threads give the
+//    same bits (before that fix, with atomic float additions, about 640 of 1024 pixels differed by up to one ulp).
 TEST(SppmDeterminism, ImageWhateverTheThreadCount) {
   constexpr int kSize = 32;
   const Cornell c = load_cornell(kSize);
@@ -294,7 +289,7 @@ TEST(SppmDeterminism, ImageWhateverTheThreadCount) {
     }
   std::printf("1 against 2 threads: %d of %d pixels identical, worst relative difference %.3g; another seed changes "
               "%d\n", same, kSize * kSize, worst, other_seed);
-  EXPECT_LE(worst, kReorderTolerance) << differ << " pixels differ";
+  EXPECT_EQ(differ, 0) << "worst relative difference " << worst;
   EXPECT_GT(other_seed, kSize * kSize / 2);
 }
 
@@ -310,13 +305,10 @@ TEST(SppmDeterminism, ProbesWhateverTheThreadCount) {
               pa.photopic.mean(), pa.photopic.standard_error(), pa.photopic_bias.bias(), pb.photopic.mean(),
               pb.photopic.standard_error(), pb.photopic_bias.bias(),
               std::abs(pa.photopic.mean() - pb.photopic.mean()) / pa.photopic.mean());
-  const auto near = [](double u, double v) { return std::abs(u - v) <= kReorderTolerance * std::abs(u); };
-  EXPECT_TRUE(near(pa.photopic.mean(), pb.photopic.mean()));
-  EXPECT_TRUE(near(pa.scotopic.mean(), pb.scotopic.mean()));
-  // The passes' spread and the bias fit amplify differences between passes; a few ulps of the passes are still
-  // far below 1e-4 of them.
-  EXPECT_NEAR(pa.photopic.standard_error(), pb.photopic.standard_error(), 1e-4 * pa.photopic.standard_error());
-  EXPECT_NEAR(pa.photopic_bias.bias(), pb.photopic_bias.bias(), 1e-4 * std::abs(pa.photopic_bias.bias()) + 1e-9);
+  EXPECT_EQ(pa.photopic.mean(), pb.photopic.mean());
+  EXPECT_EQ(pa.scotopic.mean(), pb.scotopic.mean());
+  EXPECT_EQ(pa.photopic.standard_error(), pb.photopic.standard_error());
+  EXPECT_EQ(pa.photopic_bias.bias(), pb.photopic_bias.bias());
   EXPECT_NE(pa.photopic.mean(), d.run.probes[0].points[0].photopic.mean());
 }
 
