@@ -14,6 +14,7 @@
 #include "integrators/probe_estimator.h"
 #include "integrators/pass_wavelengths.h"
 #include "integrators/probe_points.h"
+#include "integrators/probe_sampling.h"
 #include "integrators/shadow_photon_hint.h"
 #include "integrators/thread_limit.h"
 #include "materials/hemisphere_sampling.h"
@@ -276,30 +277,10 @@ ProbeRun PhotonIntegrator::measure(const std::vector<ProbeDescription>& probes, 
         SampledWavelengths lambda = maps.lambda;
         SampledSpectrum v(0.0f);
         if (q.luminance) {
-          const glm::vec2 u = stream.pixel_offset();
-          const float cos_max = std::cos(q.aperture);
-          const float z = 1.0f - u.x * (1.0f - cos_max);
-          const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
-          const float phi = 2.0f * std::numbers::pi_v<float> * u.y;
-          Ray ray;
-          ray.direction = glm::normalize(Frame::from_normal(q.direction).to_world({r * std::cos(phi), r * std::sin(phi), z}));
-          ray.origin = offset_ray_origin(q.position, q.direction, err, q.direction);
+          const Ray ray = probe_cone_ray(q.position, q.direction, q.aperture, err, stream.pixel_offset());
           v = radiance(maps, ray, lambda, stream, counts);
         } else {
-          const LightSampleContext ctx{q.position, q.normal};
-          for (const Light* light : scene_.lights()) {
-            const auto ls = light->sample_li(ctx, stream.next_2d(), lambda);
-            if (!ls || !(ls->pdf > 0.0f)) continue;
-            const float c = glm::dot(ls->wi, q.normal);
-            if (c <= 0.0f) continue;
-            Ray shadow;
-            shadow.origin = offset_ray_origin(q.position, q.normal, err, ls->wi);
-            shadow.direction = ls->wi;
-            shadow.tmax = std::isinf(ls->distance) ? INFINITY
-                                                   : glm::length(ls->p_light - shadow.origin) * (1.0f - kShadowEpsilon);
-            if (scene_.geometry().occluded(shadow)) continue;
-            v += ls->radiance * (c / ls->pdf);
-          }
+          v = probe_direct_irradiance(scene_, q.position, q.normal, err, lambda, stream);
           if (maps.global && settings_.max_depth >= 2) {
             const glm::vec3 local = sample_cosine_hemisphere(stream.pixel_offset());
             if (local.z > 0.0f) {

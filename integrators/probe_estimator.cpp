@@ -1,5 +1,7 @@
 #include "integrators/probe_estimator.h"
 
+#include "integrators/probe_sampling.h"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -89,19 +91,9 @@ ProbeValue ProbeEstimator::illuminance(const glm::vec3& p, const glm::vec3& n, S
 ProbeValue ProbeEstimator::luminance(const glm::vec3& p, const glm::vec3& direction, float aperture_rad,
                                      SampleStream& stream) const {
   SampledWavelengths lambda = SampledWavelengths::sample(wavelengths_, stream.wavelength_u());
-  // Uniform over the cone of half-angle aperture around -direction... the probe
-  // looks along `direction`, so the light it sees travels along -direction.
-  const glm::vec2 u = stream.pixel_offset();
-  const float cos_max = std::cos(aperture_rad);
-  const float z = 1.0f - u.x * (1.0f - cos_max);
-  const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
-  const float phi = 2.0f * std::numbers::pi_v<float> * u.y;
-  const Frame frame = Frame::from_normal(direction);
-  Ray ray;
-  ray.direction = glm::normalize(frame.to_world({r * std::cos(phi), r * std::sin(phi), z}));
-  // Moved along the probe's axis by the rounding bound (every ray of the cone, of half-angle at most 90 degrees,
-  // leaves on that side): a probe on a surface looking away from it does not see that surface.
-  ray.origin = offset_ray_origin(p, direction, probe_position_error(p, scene_.coordinate_magnitude()), direction);
+  // Uniform over the cone of half-angle aperture around the viewing direction (the light seen travels against it).
+  const Ray ray = probe_cone_ray(p, direction, aperture_rad, probe_position_error(p, scene_.coordinate_magnitude()),
+                                 stream.pixel_offset());
   return photometric(tracer_.radiance(ray, lambda, stream), lambda);
 }
 

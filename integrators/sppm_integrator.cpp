@@ -17,6 +17,7 @@
 #include "integrators/photon_tracer.h"
 #include "integrators/probe_estimator.h"
 #include "integrators/probe_points.h"
+#include "integrators/probe_sampling.h"
 #include "integrators/progressive_radius.h"
 #include "integrators/thread_limit.h"
 #include "integrators/visible_point_grid.h"
@@ -359,28 +360,10 @@ ProbeRun SppmIntegrator::measure(const std::vector<ProbeDescription>& probes, co
         Ray ray;
         bool trace = true;
         if (q.luminance) {
-          const glm::vec2 u = stream.pixel_offset();
-          const float cos_max = std::cos(q.aperture);
-          const float z = 1.0f - u.x * (1.0f - cos_max);
-          const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
-          const float phi = 2.0f * kPi * u.y;
-          ray.direction = glm::normalize(Frame::from_normal(q.direction).to_world({r * std::cos(phi), r * std::sin(phi), z}));
-          ray.origin = offset_ray_origin(q.position, q.direction, err, q.direction);
+          ray = probe_cone_ray(q.position, q.direction, q.aperture, err, stream.pixel_offset());
         } else {
           // Direct light at the probe: next-event estimation to every light.
-          const LightSampleContext ctx{q.position, q.normal};
-          for (const Light* light : scene_.lights()) {
-            const auto ls = light->sample_li(ctx, stream.next_2d(), l);
-            if (!ls || !(ls->pdf > 0.0f)) continue;
-            const float c = glm::dot(ls->wi, q.normal);
-            if (c <= 0.0f) continue;
-            Ray shadow;
-            shadow.origin = offset_ray_origin(q.position, q.normal, err, ls->wi);
-            shadow.direction = ls->wi;
-            shadow.tmax = std::isinf(ls->distance) ? INFINITY : glm::length(ls->p_light - shadow.origin) * (1.0f - kShadowEpsilon);
-            if (scene_.geometry().occluded(shadow)) continue;
-            s.partial += ls->radiance * (c / ls->pdf);
-          }
+          s.partial += probe_direct_irradiance(scene_, q.position, q.normal, err, l, stream);
           // On a surface the probe gathers photons itself; in free space a cosine-weighted ray finds a visible point
           // whose reflected radiance, times pi, is the rest of the irradiance.
           trace = !surface[k];
