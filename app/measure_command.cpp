@@ -171,9 +171,11 @@ int run(const MeasureOptions& opt) {
   const IntegratorPlan plan = plan_integrator(*scene, integrator_settings);
   const auto integrator = make_integrator(*scene, integrator_settings, plan);
   const bool passes = integrator->name() != "path";
-  // A pass-based integrator counts passes: 16 by default, at least 4 with a relative-error target.
+  // A pass-based integrator counts passes: 16 by default, and at least 16 with a relative-error target (a standard
+  // error from fewer passes is itself too uncertain to stop on: the photon integrator's slab case stopped after 4
+  // passes 3.8 % low with a 0.8 % standard error; after 64 it reads 256.1 +- 1.9 lx for 255.8).
   if (passes) {
-    s.samples = opt.samples.value_or(opt.rel_error ? 4 : 16);
+    s.samples = opt.samples.value_or(16);
     if (opt.rel_error && !opt.time_s && !opt.samples) s.max_samples = 4096;
   }
   std::cerr << "candela measure: integrator " << integrator->name() << " (" << plan.reason << ")\n";
@@ -259,7 +261,7 @@ void add_measure_command(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<MeasureOptions>();
   CLI::App* cmd = app.add_subcommand("measure", "Estimate every probe of a scene: lux and cd/m2 with standard errors");
   cmd->add_option("scene", opt->scene, "Scene file (JSON) with \"probes\"")->required();
-  cmd->add_option("--samples", opt->samples, "Samples per probe point (default 16384; with --rel-error a minimum); photon: passes (default 16, 4 with --rel-error)")
+  cmd->add_option("--samples", opt->samples, "Samples per probe point (default 16384; with --rel-error a minimum); photon, sppm: passes (default 16, also the minimum with --rel-error)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--rel-error", opt->rel_error, "Continue until every standard error is below this fraction of its value")
       ->check(CLI::Range(1e-9, 1.0));

@@ -81,7 +81,7 @@ void mirror_probe(benchmark::State& state, IntegratorKind kind) {
   for (auto _ : state) {
     ProbeRunSettings s;
     s.rel_error = 0.01;
-    s.samples = kind == IntegratorKind::photon ? 4 : 1024;
+    s.samples = kind == IntegratorKind::photon ? 16 : 1024;
     s.max_samples = kind == IntegratorKind::photon ? 4096 : (1u << 20);
     run = integrator->measure(m.d.probes, s);
   }

@@ -124,7 +124,7 @@ void to_1_percent(benchmark::State& state, const char* json, double exact, Integ
   for (auto _ : state) {
     ProbeRunSettings s;
     s.rel_error = 0.01;
-    s.samples = 4;  // passes at least
+    s.samples = 16;  // passes at least, as `candela measure` (fewer give too uncertain a standard error to stop on)
     s.max_samples = 1 << 16;
     s.time_limit_s = 300.0;
     const double c0 = process_cpu_seconds();
