@@ -13,6 +13,7 @@
 #include "geometry/ray_offset.h"
 #include "integrators/probe_estimator.h"
 #include "integrators/pass_wavelengths.h"
+#include "integrators/probe_passes.h"
 #include "integrators/probe_points.h"
 #include "integrators/probe_sampling.h"
 #include "integrators/shadow_photon_hint.h"
@@ -228,13 +229,8 @@ RenderStats PhotonIntegrator::render(const PerspectiveCamera& camera, const Rend
 }  // namespace candela
 
 namespace candela {
-namespace {
-
-}  // namespace
 
 ProbeRun PhotonIntegrator::measure(const std::vector<ProbeDescription>& probes, const ProbeRunSettings& settings) const {
-  const auto start = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   const auto limit = thread_limit(settings.threads);
   ProbeRun run;
   const std::vector<ProbePoint> points = enumerate_probe_points(probes, run);
@@ -250,22 +246,10 @@ ProbeRun PhotonIntegrator::measure(const std::vector<ProbeDescription>& probes, 
             "the lights) is not estimated by the photon integrator (the caustic map records light on surfaces only)";
         if (std::find(w.begin(), w.end(), text) == w.end()) w.push_back(text);
       }
-  const std::uint64_t min_passes = std::min(settings.samples, settings.max_samples);
-  const std::uint64_t max_passes = settings.rel_error ? settings.max_samples : min_passes;
   const int m = std::max(1, settings_.probe_samples);
-  std::vector<double> probe_time(probes.size(), 0.0);
-  run.converged = !settings.rel_error;
-  for (std::uint64_t pass = 0; pass < max_passes; ++pass) {
-    if (pass > 0 && ((settings.cancel && settings.cancel->load()) ||
-                     (settings.time_limit_s > 0.0 && elapsed() > settings.time_limit_s))) {
-      run.stopped_early = true;
-      break;
-    }
+  run_probe_passes(points, settings, run, [&](std::uint64_t pass, std::vector<ProbePassValue>& values) {
     const PassMaps maps = build_pass(settings.seed, pass);
-    std::vector<ProbeValue> values(points.size());
-    std::vector<double> seconds(points.size(), 0.0);
     tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t k) {
-      const auto t0 = Clock::now();
       const ProbePoint& q = points[k];
       std::vector<PhotonNeighbour> scratch;
       RayCounts counts;
@@ -302,39 +286,8 @@ ProbeRun PhotonIntegrator::measure(const std::vector<ProbeDescription>& probes, 
         scotopic += estimate_photometric(e, maps.lambda, Vision::scotopic);
       }
       values[k] = {photopic, scotopic};
-      seconds[k] = std::chrono::duration<double>(Clock::now() - t0).count();
     });
-    for (std::size_t k = 0; k < points.size(); ++k) {
-      ProbePointResult& out = run.probes[points[k].probe].points[points[k].index];
-      out.photopic.add(values[k].photopic);
-      out.scotopic.add(values[k].scotopic);
-      probe_time[points[k].probe] += seconds[k];
-    }
-    const std::uint64_t done = pass + 1;
-    bool all_converged = true;
-    if (settings.rel_error)
-      for (const ProbeResult& r : run.probes)
-        for (const ProbePointResult& pt : r.points)
-          all_converged = all_converged && pt.photopic.count() >= 2 &&
-                          pt.photopic.standard_error() <= *settings.rel_error * std::abs(pt.photopic.mean());
-    if (settings.on_round) {
-      ProbeProgress progress;
-      progress.elapsed_s = elapsed();
-      progress.samples_done = done * points.size();
-      // Without a relative-error target the passes left are known; with one, at least those up to the minimum.
-      const std::uint64_t left = done < min_passes ? min_passes - done : (settings.rel_error ? 0 : max_passes - done);
-      progress.samples_remaining = left * points.size();
-      progress.eta_s = progress.elapsed_s * static_cast<double>(left) / static_cast<double>(done);
-      for (std::size_t i = 0; i < probes.size(); ++i) run.probes[i].time_s = probe_time[i];
-      settings.on_round(progress, run);
-    }
-    if (settings.rel_error && all_converged && done >= min_passes) {
-      run.converged = true;
-      break;
-    }
-  }
-  for (std::size_t i = 0; i < probes.size(); ++i) run.probes[i].time_s = probe_time[i];
-  run.total_time_s = elapsed();
+  });
   return run;
 }
 

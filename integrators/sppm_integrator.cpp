@@ -16,6 +16,7 @@
 #include "integrators/photon_density.h"
 #include "integrators/photon_tracer.h"
 #include "integrators/probe_estimator.h"
+#include "integrators/probe_passes.h"
 #include "integrators/probe_points.h"
 #include "integrators/probe_sampling.h"
 #include "integrators/progressive_radius.h"
@@ -318,8 +319,6 @@ RenderStats SppmIntegrator::render(const PerspectiveCamera& camera, const Render
 }
 
 ProbeRun SppmIntegrator::measure(const std::vector<ProbeDescription>& probes, const ProbeRunSettings& settings) const {
-  const auto start = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   const auto limit = thread_limit(settings.threads);
   ProbeRun run;
   const std::vector<ProbePoint> points = enumerate_probe_points(probes, run);
@@ -328,21 +327,14 @@ ProbeRun SppmIntegrator::measure(const std::vector<ProbeDescription>& probes, co
     surface[k] = !points[k].luminance && probe_on_surface(scene_, points[k].position, points[k].normal);
   const int m = std::max(1, settings_.probe_samples);
   const std::uint64_t photons = settings_.photons ? settings_.photons : 100'000;
-  const std::uint64_t min_passes = std::min(settings.samples, settings.max_samples);
-  const std::uint64_t max_passes = settings.rel_error ? settings.max_samples : min_passes;
-  run.converged = !settings.rel_error;
   VisiblePointGrid grid;
   // Sample j of point k: samples[k * (m + 1) + j]; j = m is a surface probe's own irradiance point.
   const std::size_t per_point = static_cast<std::size_t>(m) + 1;
   std::vector<PassSample> samples(points.size() * per_point);
   PassPoints visible;
   visible.resize(samples.size());
-  for (std::uint64_t pass = 0; pass < max_passes; ++pass) {
-    if (pass > 0 && ((settings.cancel && settings.cancel->load()) ||
-                     (settings.time_limit_s > 0.0 && elapsed() > settings.time_limit_s))) {
-      run.stopped_early = true;
-      break;
-    }
+  const auto radius2_scale = [&](std::uint64_t pass) { return progressive_radius2_scale(pass, settings_.alpha); };
+  run_probe_passes(points, settings, run, [&](std::uint64_t pass, std::vector<ProbePassValue>& values) {
     const SampledWavelengths lambda = pass_wavelengths(settings.seed, pass);
     const double t = progressive_radius2_scale(pass, settings_.alpha);
     const float radius = probe_radius_ * static_cast<float>(std::sqrt(t));
@@ -404,7 +396,6 @@ ProbeRun SppmIntegrator::measure(const std::vector<ProbeDescription>& probes, co
       }
     });
     gather_photons(scene_, visible, photons, settings_.max_depth, lambda, settings.seed, pass, grid);
-    bool all_converged = true;
     for (std::size_t k = 0; k < points.size(); ++k) {
       double photopic = 0.0, scotopic = 0.0;
       for (int j = 0; j < m; ++j) {
@@ -419,34 +410,9 @@ ProbeRun SppmIntegrator::measure(const std::vector<ProbeDescription>& probes, co
         photopic += estimate_photometric(e, own.lambda, Vision::photopic);
         scotopic += estimate_photometric(e, own.lambda, Vision::scotopic);
       }
-      ProbePointResult& out = run.probes[points[k].probe].points[points[k].index];
-      out.photopic.add(photopic);
-      out.scotopic.add(scotopic);
-      out.photopic_bias.add(photopic, t);
-      if (settings.rel_error) {
-        const double se = out.photopic.standard_error(), b = out.photopic_bias.bias(),
-                     sb = out.photopic_bias.bias_standard_error();
-        const double total = std::sqrt(se * se + b * b + sb * sb);
-        all_converged = all_converged && out.photopic.count() >= 3 && total <= *settings.rel_error * std::abs(out.photopic.mean());
-      }
+      values[k] = {photopic, scotopic};
     }
-    const std::uint64_t done = pass + 1;
-    if (settings.on_round) {
-      ProbeProgress progress;
-      progress.elapsed_s = elapsed();
-      progress.samples_done = done * points.size();
-      const std::uint64_t left = done < min_passes ? min_passes - done : (settings.rel_error ? 0 : max_passes - done);
-      progress.samples_remaining = left * points.size();
-      progress.eta_s = progress.elapsed_s * static_cast<double>(left) / static_cast<double>(done);
-      settings.on_round(progress, run);
-    }
-    if (settings.rel_error && all_converged && done >= min_passes) {
-      run.converged = true;
-      break;
-    }
-  }
-  run.total_time_s = elapsed();
-  for (auto& r : run.probes) r.time_s = run.total_time_s / static_cast<double>(std::max<std::size_t>(1, run.probes.size()));
+  }, radius2_scale);
   return run;
 }
 
