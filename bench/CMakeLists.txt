@@ -23,3 +23,7 @@ foreach(source IN LISTS CANDELA_OTHER_BENCHES)
 endforeach()
 
 set_target_properties(${CANDELA_BENCH_PROGRAMS} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+# Where benchmarks find the shipped scenes (scenes/analytic/ ...).
+foreach(program IN LISTS CANDELA_BENCH_PROGRAMS)
+  target_compile_definitions(${program} PRIVATE CANDELA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -8,6 +8,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "tests/integrators/analytic_caustics.h"
+
 #include <cstdio>
 
 #include "bench/bench_support.h"
@@ -19,14 +21,7 @@
 namespace candela::bench {
 namespace {
 
-const char* kMirror = R"({
-  "render": {"max_depth": 8},
-  "materials": {"mirror": {"type": "mirror", "reflectance": 1}, "black": {"type": "lambert", "reflectance": 0}},
-  "shapes": [{"type": "rectangle", "corner": [-5, 0, 5], "edge1": [10, 0, 0], "edge2": [0, 0, -10], "material": "mirror"},
-             {"type": "rectangle", "corner": [-0.5, 1, -0.5], "edge1": [1, 0, 0], "edge2": [0, 0, 1], "material": "black"}],
-  "lights": [{"type": "spot", "position": [2, 2.6, 0], "direction": [-1.4444444, -2.6, 0], "cone_angle": 10,
-              "spectrum": "A", "intensity": 1000}],
-  "probes": [{"name": "plate", "type": "illuminance", "position": [0, 1, 0], "normal": [0, -1, 0]}]})";
+const std::string kMirror = test::analytic_scene(CANDELA_SOURCE_DIR, "spot-in-mirror.json");
 
 struct Loaded {
   SceneDescription d;
@@ -76,7 +71,7 @@ void mirror_probe(benchmark::State& state, IntegratorKind kind) {
   settings.path.max_depth = settings.photon.max_depth = 8;
   const IntegratorPlan plan = plan_integrator(*m.scene, settings);
   const auto integrator = make_integrator(*m.scene, settings, plan);
-  const double exact = 1000.0 * (3.6 / std::sqrt(16.96)) / 16.96;
+  const double exact = test::spot_in_mirror_exact();
   ProbeRun run;
   for (auto _ : state) {
     ProbeRunSettings s;

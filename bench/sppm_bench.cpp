@@ -18,6 +18,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "tests/integrators/analytic_caustics.h"
+
 #include <sys/resource.h>
 
 #include <cmath>
@@ -76,42 +78,14 @@ void BM_SppmCornellBox(benchmark::State& state) {
 }
 BENCHMARK(BM_SppmCornellBox)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
-// tests/integrators/photon_integrator_test.cpp, cases 1 and 2.
-const char* kMirror = R"({
-  "render": {"max_depth": 8},
-  "materials": {"mirror": {"type": "mirror", "reflectance": 1}, "black": {"type": "lambert", "reflectance": 0}},
-  "shapes": [{"type": "rectangle", "corner": [-5, 0, 5], "edge1": [10, 0, 0], "edge2": [0, 0, -10], "material": "mirror"},
-             {"type": "rectangle", "corner": [-0.5, 1, -0.5], "edge1": [1, 0, 0], "edge2": [0, 0, 1], "material": "black"}],
-  "lights": [{"type": "spot", "position": [2, 2.6, 0], "direction": [-1.4444444, -2.6, 0], "cone_angle": 10,
-              "spectrum": "A", "intensity": 1000}],
-  "probes": [{"name": "plate", "type": "illuminance", "position": [0, 1, 0], "normal": [0, -1, 0]}]})";
+// The analytic caustics of tests/integrators/analytic_caustics.h (scenes/analytic/).
+const std::string kMirror = test::analytic_scene(CANDELA_SOURCE_DIR, "spot-in-mirror.json");
+const std::string kSlab = test::analytic_scene(CANDELA_SOURCE_DIR, "spot-through-slab.json");
 
-const char* kSlab = R"({
-  "render": {"max_depth": 16},
-  "materials": {"glass": {"type": "dielectric", "ior": 1.5}, "black": {"type": "lambert", "reflectance": 0}},
-  "shapes": [{"type": "rectangle", "corner": [-2, 0.8, 2], "edge1": [4, 0, 0], "edge2": [0, 0, -4], "material": "glass"},
-             {"type": "rectangle", "corner": [-2, 0.5, -2], "edge1": [4, 0, 0], "edge2": [0, 0, 4], "material": "glass"},
-             {"type": "rectangle", "corner": [-1, 0, 1], "edge1": [2, 0, 0], "edge2": [0, 0, -2], "material": "black"}],
-  "lights": [{"type": "spot", "position": [0, 2, 0], "direction": [0, -1, 0], "cone_angle": 10,
-              "spectrum": "A", "intensity": 1000}],
-  "probes": [{"name": "floor", "type": "illuminance", "position": [0, 0, 0], "normal": [0, 1, 0]}]})";
+double mirror_exact() { return test::spot_in_mirror_exact(); }
+double slab_exact() { return test::spot_through_slab_exact(); }
 
-double mirror_exact() {
-  const double d2 = 4.0 + 3.6 * 3.6;
-  return 1000.0 * (3.6 / std::sqrt(d2)) / d2;
-}
-
-double slab_exact() {
-  const double n = 1.5, t = 0.3, D = 2.0, R = std::pow((n - 1) / (n + 1), 2);
-  double exact = 0.0;
-  for (int k = 0; k < 8; ++k) {
-    const double shift = (2 * k + 1) * t * (1 - 1 / n);
-    exact += 1000.0 * (1 - R) * (1 - R) * std::pow(R, 2 * k) / ((D - shift) * (D - shift));
-  }
-  return exact;
-}
-
-void to_1_percent(benchmark::State& state, const char* json, double exact, IntegratorKind kind) {
+void to_1_percent(benchmark::State& state, const std::string& json, double exact, IntegratorKind kind) {
   const SceneDescription d = parse_scene(json, "caustic.json");
   const auto scene = Scene::build(d);
   IntegratorSettings settings;

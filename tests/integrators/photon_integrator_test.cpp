@@ -10,6 +10,7 @@
 #include <numbers>
 #include <string>
 
+#include "integrators/analytic_caustics.h"
 #include "integrators/integrator_plan.h"
 #include "integrators/photon_integrator.h"
 #include "scenes/scene_loader.h"
@@ -55,20 +56,12 @@ void check(const ProbeRun& run, std::size_t probe, double exact, double bias, co
 // 1. A spot light of 1000 cd (uniform within a 10 degree cone) at (2, 2.6, 0), aimed at the mirror floor y = 0 so
 //    that its reflection reaches a black plate at y = 1 facing down; the probe at the plate's centre sees the
 //    mirror image of the source at (2, -2.6, 0): E = I cos(theta) / d^2 with d^2 = 2^2 + 3.6^2 = 16.96 and
-//    cos(theta) = 3.6 / d, 51.5396 lx. Nothing else reaches it (the plate faces away from the source and is black).
+//    cos(theta) = 3.6 / d, 51.5423 lx. Nothing else reaches it (the plate faces away from the source and is black).
 //    The fixed-radius part of the estimate averages E over the kernel's disk: the relative bias is -(3/2) <rho^2>
 //    / d^2 times the cos^3 law's curvature, with <rho^2> = r^2 / 3 for the Epanechnikov kernel: below 2e-4 here.
 TEST(PhotonIntegrator, PointLightSeenInAPlaneMirror) {
-  const std::string json = R"({
-    "render": {"max_depth": 8},
-    "materials": {"mirror": {"type": "mirror", "reflectance": 1}, "black": {"type": "lambert", "reflectance": 0}},
-    "shapes": [{"type": "rectangle", "corner": [-5, 0, 5], "edge1": [10, 0, 0], "edge2": [0, 0, -10], "material": "mirror"},
-               {"type": "rectangle", "corner": [-0.5, 1, -0.5], "edge1": [1, 0, 0], "edge2": [0, 0, 1], "material": "black"}],
-    "lights": [{"type": "spot", "position": [2, 2.6, 0], "direction": [-1.4444444, -2.6, 0], "cone_angle": 10,
-                "spectrum": "A", "intensity": 1000}],
-    "probes": [{"name": "plate", "type": "illuminance", "position": [0, 1, 0], "normal": [0, -1, 0]}]
-  })";
-  const double d2 = 4.0 + 3.6 * 3.6, exact = 1000.0 * (3.6 / std::sqrt(d2)) / d2;
+  const std::string json = test::analytic_scene(CANDELA_SOURCE_DIR, "spot-in-mirror.json");
+  const double exact = test::spot_in_mirror_exact();
   PhotonMapSettings s;
   s.caustic_photons = 100'000;
   const Measured m = measure_photon(json, s, 16);
@@ -83,22 +76,9 @@ TEST(PhotonIntegrator, PointLightSeenInAPlaneMirror) {
 //    with T_k = (1 - R)^2 R^(2k), R = ((n - 1) / (n + 1))^2 (normal-incidence Fresnel, exact on the axis).
 //    Kernel-disk bias as in case 1 (r = 1 % of the scene's radius): below 5e-4 relative.
 TEST(PhotonIntegrator, PointLightThroughAGlassSlab) {
-  const std::string json = R"({
-    "render": {"max_depth": 16},
-    "materials": {"glass": {"type": "dielectric", "ior": 1.5}, "black": {"type": "lambert", "reflectance": 0}},
-    "shapes": [{"type": "rectangle", "corner": [-2, 0.8, 2], "edge1": [4, 0, 0], "edge2": [0, 0, -4], "material": "glass"},
-               {"type": "rectangle", "corner": [-2, 0.5, -2], "edge1": [4, 0, 0], "edge2": [0, 0, 4], "material": "glass"},
-               {"type": "rectangle", "corner": [-1, 0, 1], "edge1": [2, 0, 0], "edge2": [0, 0, -2], "material": "black"}],
-    "lights": [{"type": "spot", "position": [0, 2, 0], "direction": [0, -1, 0], "cone_angle": 10,
-                "spectrum": "A", "intensity": 1000}],
-    "probes": [{"name": "floor", "type": "illuminance", "position": [0, 0, 0], "normal": [0, 1, 0]}]
-  })";
-  const double n = 1.5, t = 0.3, D = 2.0, R = std::pow((n - 1) / (n + 1), 2);
-  double exact = 0.0;
-  for (int k = 0; k < 8; ++k) {
-    const double shift = (2 * k + 1) * t * (1 - 1 / n);
-    exact += 1000.0 * (1 - R) * (1 - R) * std::pow(R, 2 * k) / ((D - shift) * (D - shift));
-  }
+  const std::string json = test::analytic_scene(CANDELA_SOURCE_DIR, "spot-through-slab.json");
+  const double n = 1.5, D = 2.0, R = std::pow((n - 1) / (n + 1), 2);
+  const double exact = test::spot_through_slab_exact();
   PhotonMapSettings s;
   s.caustic_photons = 100'000;
   const Measured m = measure_photon(json, s, 32);

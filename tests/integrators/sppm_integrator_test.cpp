@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "integrators/analytic_caustics.h"
+
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -69,45 +71,15 @@ Interval interval_of(const ProbePointResult& pt) {
   return {mean, se, b, sb, mean - std::max(b, 0.0) - 1.959964 * total, mean - std::min(b, 0.0) + 1.959964 * total};
 }
 
-// The two analytic caustics of tests/integrators/photon_integrator_test.cpp.
-const char* kMirror = R"({
-    "render": {"max_depth": 8},
-    "materials": {"mirror": {"type": "mirror", "reflectance": 1}, "black": {"type": "lambert", "reflectance": 0}},
-    "shapes": [{"type": "rectangle", "corner": [-5, 0, 5], "edge1": [10, 0, 0], "edge2": [0, 0, -10], "material": "mirror"},
-               {"type": "rectangle", "corner": [-0.5, 1, -0.5], "edge1": [1, 0, 0], "edge2": [0, 0, 1], "material": "black"}],
-    "lights": [{"type": "spot", "position": [2, 2.6, 0], "direction": [-1.4444444, -2.6, 0], "cone_angle": 10,
-                "spectrum": "A", "intensity": 1000}],
-    "probes": [{"name": "plate", "type": "illuminance", "position": [0, 1, 0], "normal": [0, -1, 0]}]
-  })";
-double mirror_exact() {
-  const double d2 = 4.0 + 3.6 * 3.6;
-  return 1000.0 * (3.6 / std::sqrt(d2)) / d2;
-}
-
-const char* kSlab = R"({
-    "render": {"max_depth": 16},
-    "materials": {"glass": {"type": "dielectric", "ior": 1.5}, "black": {"type": "lambert", "reflectance": 0}},
-    "shapes": [{"type": "rectangle", "corner": [-2, 0.8, 2], "edge1": [4, 0, 0], "edge2": [0, 0, -4], "material": "glass"},
-               {"type": "rectangle", "corner": [-2, 0.5, -2], "edge1": [4, 0, 0], "edge2": [0, 0, 4], "material": "glass"},
-               {"type": "rectangle", "corner": [-1, 0, 1], "edge1": [2, 0, 0], "edge2": [0, 0, -2], "material": "black"}],
-    "lights": [{"type": "spot", "position": [0, 2, 0], "direction": [0, -1, 0], "cone_angle": 10,
-                "spectrum": "A", "intensity": 1000}],
-    "probes": [{"name": "floor", "type": "illuminance", "position": [0, 0, 0], "normal": [0, 1, 0]}]
-  })";
-double slab_exact() {
-  const double n = 1.5, t = 0.3, D = 2.0, R = std::pow((n - 1) / (n + 1), 2);
-  double exact = 0.0;
-  for (int k = 0; k < 8; ++k) {
-    const double shift = (2 * k + 1) * t * (1 - 1 / n);
-    exact += 1000.0 * (1 - R) * (1 - R) * std::pow(R, 2 * k) / ((D - shift) * (D - shift));
-  }
-  return exact;
-}
-
+// The two analytic caustics (tests/integrators/analytic_caustics.h).
+const std::string kMirror = test::analytic_scene(CANDELA_SOURCE_DIR, "spot-in-mirror.json");
+const std::string kSlab = test::analytic_scene(CANDELA_SOURCE_DIR, "spot-through-slab.json");
+double mirror_exact() { return test::spot_in_mirror_exact(); }
+double slab_exact() { return test::spot_through_slab_exact(); }
 // 1. Coverage of the stated 95 % interval over 20 seeds: at least 17 of 20 contain the exact value (a correct
 //    interval misses 3 or more with probability 7.5 %, 4 or more 1.6 %, 5 or more 0.26 %; failing at 4 keeps the
 //    false-alarm rate at 1.6 % for fixed seeds that either pass or fail).
-void check_coverage(const char* json, double exact, const char* what, SppmSettings sppm, std::uint64_t passes) {
+void check_coverage(const std::string& json, double exact, const char* what, SppmSettings sppm, std::uint64_t passes) {
   int hits = 0;
   double seconds = 0.0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
