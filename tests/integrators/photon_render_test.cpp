@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "integrators/cornell_image_support.h"
 #include "integrators/integrator_plan.h"
 #include "integrators/photon_integrator.h"
 #include "integrators/running_statistics.h"
@@ -28,89 +29,22 @@
 namespace candela {
 namespace {
 
+using test::Cornell;
+using test::Region;
+using test::region_mean;
+using test::region_standard_error;
+using test::render_settings;
+using test::y_of;
+
 constexpr int kSize = 32;
-constexpr int kBlock = kSize / 4;
 
-struct Cornell {
-  SceneDescription description;
-  std::unique_ptr<Scene> scene;
-  PerspectiveCamera camera;
-};
-
-Cornell load_cornell() {
-  SceneDescription d = load_scene_file(std::string(CANDELA_SOURCE_DIR) + "/scenes/cornell-box.json");
-  auto scene = Scene::build(d);
-  const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, kSize, kSize);
-  return {std::move(d), std::move(scene), camera};
-}
+Cornell load_cornell() { return test::load_cornell(kSize); }
 
 IntegratorSettings photon_settings(const SceneDescription& d) {
   IntegratorSettings s;
   s.kind = IntegratorKind::photon;
   s.photon.max_depth = d.render.max_depth;
   return s;
-}
-
-RenderSettingsResolved render_settings(int spp, std::uint64_t seed, int threads = 0) {
-  RenderSettingsResolved s;
-  s.spp = spp;
-  s.seed = seed;
-  s.threads = threads;
-  return s;
-}
-
-double y_of(const Film& f, int x, int y) {
-  double v[3];
-  f.xyz(x, y, v);
-  return v[1];
-}
-
-struct Region {
-  std::string name;
-  std::vector<int> pixels;  // y * kSize + x
-};
-
-// A 4x4 grid of 12x12-pixel blocks, and the pixels whose centre ray first hits each surface of the box.
-std::vector<Region> regions(const Cornell& c) {
-  std::vector<Region> r;
-  for (int by = 0; by < 4; ++by)
-    for (int bx = 0; bx < 4; ++bx) {
-      Region g{"block " + std::to_string(bx) + "," + std::to_string(by), {}};
-      for (int y = kBlock * by; y < kBlock * (by + 1); ++y)
-        for (int x = kBlock * bx; x < kBlock * (bx + 1); ++x) g.pixels.push_back(y * kSize + x);
-      r.push_back(std::move(g));
-    }
-  // Shape order of the scene file: floor, ceiling, back wall, right (red), left (green), short block, tall block.
-  const char* names[] = {"floor", "ceiling", "back wall", "red wall", "green wall", "short block", "tall block"};
-  std::vector<Region> surfaces;
-  for (const char* n : names) surfaces.push_back({n, {}});
-  for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) {
-      const CameraRay cr = c.camera.generate_ray({static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f});
-      Ray ray;
-      ray.origin = cr.origin;
-      ray.direction = cr.direction;
-      const auto hit = c.scene->geometry().intersect(ray);
-      if (hit && hit->shape_index < surfaces.size()) surfaces[hit->shape_index].pixels.push_back(y * kSize + x);
-    }
-  for (auto& s : surfaces) r.push_back(std::move(s));
-  return r;
-}
-
-double region_mean(const Film& f, const Region& r) {
-  double sum = 0.0;
-  for (int p : r.pixels) sum += y_of(f, p % kSize, p / kSize);
-  return sum / static_cast<double>(r.pixels.size());
-}
-
-double region_standard_error(const Film& f, const Region& r) {
-  double var = 0.0;
-  for (int p : r.pixels) {
-    const double s = f.y_standard_error(p % kSize, p / kSize);
-    var += s * s;
-  }
-  return std::sqrt(var) / static_cast<double>(r.pixels.size());
 }
 
 // Regions: the 4x4 blocks, the surfaces, the whole image. Tolerance 4 combined standard errors plus a bias
@@ -133,12 +67,7 @@ double region_standard_error(const Film& f, const Region& r) {
 // global map off by a factor of 2 fails; the printed table shows what each region allows.
 TEST(PhotonRender, CornellBoxRegionsAgreeWithThePathTracer) {
   const Cornell c = load_cornell();
-  auto all = regions(c);
-  {
-    Region whole{"whole image", {}};
-    for (int p = 0; p < kSize * kSize; ++p) whole.pixels.push_back(p);
-    all.push_back(std::move(whole));
-  }
+  const auto all = test::cornell_regions(c, kSize);
   for (const auto& r : all) ASSERT_GT(r.pixels.size(), 40u) << r.name;
   // The path tracer: pixels independent.
   IntegratorSettings path_settings;
@@ -188,40 +117,7 @@ TEST(PhotonRender, SpectralLayerIntegratesToY) {
   const SpectralBinning bins(360.0, 830.0, 1.0);
   Film f(kSize, kSize, bins);
   photon->render(c.camera, render_settings(3, 21), f, {});
-  std::vector<double> ybar_integral, ybar_range;
-  for (std::size_t b = 0; b < bins.bin_count(); ++b) {
-    const double lo = bins.lower_edge_nm(b), hi = bins.upper_edge_nm(b);
-    ybar_integral.push_back(integrate(cie_y_bar(), lo, hi));
-    double mn = 1e300, mx = -1e300;
-    for (int i = 0; i <= 100; ++i) {
-      const double v = cie_y_bar()(lo + (hi - lo) * i / 100.0);
-      mn = std::min(mn, v), mx = std::max(mx, v);
-    }
-    ybar_range.push_back(mx - mn);
-  }
-  double worst = 0.0, worst_bound = 0.0;
-  int lit = 0, outside = 0, loose = 0;
-  for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) {
-      double sum = 0.0, bound = 0.0;
-      for (std::size_t b = 0; b < bins.bin_count(); ++b) {
-        const double s = f.spectral(x, y, b);
-        ASSERT_GE(s, 0.0);
-        sum += kKm * s * ybar_integral[b];
-        bound += kKm * s * bins.step_nm() * ybar_range[b];
-      }
-      const double Y = y_of(f, x, y);
-      if (Y <= 0.0) continue;
-      ++lit;
-      worst = std::max(worst, std::abs(sum - Y) / Y), worst_bound = std::max(worst_bound, bound / Y);
-      outside += std::abs(sum - Y) > bound + 1e-5 * Y;
-      loose += bound > 0.05 * Y;
-    }
-  std::printf("spectral sum against Y: worst relative difference %.3g, worst bound %.3g (%d lit pixels)\n", worst,
-              worst_bound, lit);
-  EXPECT_EQ(outside, 0) << "pixels whose spectral sum misses Y by more than the binning bound";
-  EXPECT_EQ(loose, 0) << "pixels whose binning bound exceeds 5 % of Y";
-  EXPECT_GT(lit, kSize * kSize / 2);
+  test::expect_spectral_layer_integrates_to_y(f, bins, "photon");
 }
 
 // (b) The photon image is a function of the seed alone: 1 and 2 threads give the same bits; another seed differs.
@@ -260,8 +156,12 @@ TEST(PhotonRender, CornellBoxPlan) {
   for (const auto& p : photon->parameters()) {
     global_photons |= p.name == "global_photons_per_pass" && p.value == "50000";
     caustic_photons |= p.name != "caustic_map" && p.name.find("caustic") != std::string::npos;
-    if (p.name == "caustic_map") EXPECT_EQ(p.value, "no");
-    if (p.name == "global_map") EXPECT_EQ(p.value, "yes");
+    if (p.name == "caustic_map") {
+      EXPECT_EQ(p.value, "no");
+    }
+    if (p.name == "global_map") {
+      EXPECT_EQ(p.value, "yes");
+    }
   }
   EXPECT_TRUE(global_photons);
   EXPECT_FALSE(caustic_photons);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "integrators/analytic_caustics.h"
+#include "integrators/cornell_image_support.h"
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -31,6 +32,15 @@
 
 namespace candela {
 namespace {
+
+using test::Cornell;
+using test::Region;
+using test::cornell_regions;
+using test::load_cornell;
+using test::region_mean;
+using test::region_standard_error;
+using test::render_settings;
+using test::y_of;
 
 // ---------------------------------------------------------------------------------------------------------------
 // Probes.
@@ -208,34 +218,6 @@ TEST(SppmProbe, ErrorFallsAsNToTheMinusOneThird) {
 // ---------------------------------------------------------------------------------------------------------------
 // Images: the Cornell box.
 
-struct Cornell {
-  SceneDescription description;
-  std::unique_ptr<Scene> scene;
-  PerspectiveCamera camera;
-};
-
-Cornell load_cornell(int size) {
-  SceneDescription d = load_scene_file(std::string(CANDELA_SOURCE_DIR) + "/scenes/cornell-box.json");
-  auto scene = Scene::build(d);
-  const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, size, size);
-  return {std::move(d), std::move(scene), camera};
-}
-
-RenderSettingsResolved render_settings(int spp, std::uint64_t seed, int threads = 0) {
-  RenderSettingsResolved s;
-  s.spp = spp;
-  s.seed = seed;
-  s.threads = threads;
-  return s;
-}
-
-double y_of(const Film& f, int x, int y) {
-  double v[3];
-  f.xyz(x, y, v);
-  return v[1];
-}
-
 // 5. Determinism across thread counts: everything random is a function of the seed, and the photons' contributions
 //    are added to the visible points in photon-block order whatever thread traced them, so 1 and 2 threads give the
 //    same bits (before that fix, with atomic float additions, about 640 of 1024 pixels differed by up to one ulp).
@@ -355,55 +337,6 @@ TEST(SppmMemory, TenTimesThePassesSamePeakMemory) {
 //    block 2,3.)
 //  * SPPM higher: measured at most +0.56 +- 0.86 % (red wall): 0.56 + 2.5 x 0.86 = 2.7 %, kHighAllowance 3 %.
 //    Missing indirect light (a third of most regions, more in the shadows) or photons off by 2 fails.
-struct Region {
-  std::string name;
-  std::vector<int> pixels;  // y * size + x
-};
-
-std::vector<Region> cornell_regions(const Cornell& c, int size) {
-  const int block = size / 4;
-  std::vector<Region> r;
-  for (int by = 0; by < 4; ++by)
-    for (int bx = 0; bx < 4; ++bx) {
-      Region g{"block " + std::to_string(bx) + "," + std::to_string(by), {}};
-      for (int y = block * by; y < block * (by + 1); ++y)
-        for (int x = block * bx; x < block * (bx + 1); ++x) g.pixels.push_back(y * size + x);
-      r.push_back(std::move(g));
-    }
-  const char* names[] = {"floor", "ceiling", "back wall", "red wall", "green wall", "short block", "tall block"};
-  std::vector<Region> surfaces;
-  for (const char* n : names) surfaces.push_back({n, {}});
-  for (int y = 0; y < size; ++y)
-    for (int x = 0; x < size; ++x) {
-      const CameraRay cr = c.camera.generate_ray({static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f});
-      Ray ray;
-      ray.origin = cr.origin;
-      ray.direction = cr.direction;
-      const auto hit = c.scene->geometry().intersect(ray);
-      if (hit && hit->shape_index < surfaces.size()) surfaces[hit->shape_index].pixels.push_back(y * size + x);
-    }
-  for (auto& sf : surfaces) r.push_back(std::move(sf));
-  Region whole{"whole image", {}};
-  for (int p = 0; p < size * size; ++p) whole.pixels.push_back(p);
-  r.push_back(std::move(whole));
-  return r;
-}
-
-double region_mean(const Film& f, const Region& r) {
-  double sum = 0.0;
-  for (int p : r.pixels) sum += y_of(f, p % f.width(), p / f.width());
-  return sum / static_cast<double>(r.pixels.size());
-}
-
-double region_standard_error(const Film& f, const Region& r) {
-  double var = 0.0;
-  for (int p : r.pixels) {
-    const double e = f.y_standard_error(p % f.width(), p / f.width());
-    var += e * e;
-  }
-  return std::sqrt(var) / static_cast<double>(r.pixels.size());
-}
-
 int env_int(const char* name, int fallback) {
   const char* v = std::getenv(name);
   return v ? std::atoi(v) : fallback;
@@ -463,40 +396,7 @@ TEST(SppmRender, SpectralLayerIntegratesToY) {
   const SpectralBinning bins(360.0, 830.0, 1.0);
   Film f(kSize, kSize, bins);
   sppm.render(c.camera, render_settings(3, 21), f, {});
-  std::vector<double> ybar_integral, ybar_range;
-  for (std::size_t b = 0; b < bins.bin_count(); ++b) {
-    const double lo = bins.lower_edge_nm(b), hi = bins.upper_edge_nm(b);
-    ybar_integral.push_back(integrate(cie_y_bar(), lo, hi));
-    double mn = 1e300, mx = -1e300;
-    for (int i = 0; i <= 100; ++i) {
-      const double v = cie_y_bar()(lo + (hi - lo) * i / 100.0);
-      mn = std::min(mn, v), mx = std::max(mx, v);
-    }
-    ybar_range.push_back(mx - mn);
-  }
-  double worst = 0.0, worst_bound = 0.0;
-  int lit = 0, outside = 0, loose = 0;
-  for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) {
-      double sum = 0.0, bound = 0.0;
-      for (std::size_t b = 0; b < bins.bin_count(); ++b) {
-        const double v = f.spectral(x, y, b);
-        ASSERT_GE(v, 0.0);
-        sum += kKm * v * ybar_integral[b];
-        bound += kKm * v * bins.step_nm() * ybar_range[b];
-      }
-      const double Y = y_of(f, x, y);
-      if (Y <= 0.0) continue;
-      ++lit;
-      worst = std::max(worst, std::abs(sum - Y) / Y), worst_bound = std::max(worst_bound, bound / Y);
-      outside += std::abs(sum - Y) > bound + 1e-5 * Y;
-      loose += bound > 0.05 * Y;
-    }
-  std::printf("sppm spectral sum against Y: worst relative difference %.3g, worst bound %.3g (%d lit pixels)\n", worst,
-              worst_bound, lit);
-  EXPECT_EQ(outside, 0);
-  EXPECT_EQ(loose, 0);
-  EXPECT_GT(lit, kSize * kSize / 2);
+  test::expect_spectral_layer_integrates_to_y(f, bins, "sppm");
 }
 
 }  // namespace
