@@ -116,6 +116,10 @@ void print_table(const nlohmann::ordered_json& probes) {
               << p["value"].get<double>() << std::setw(12) << std::setprecision(3) << p["std_error"].get<double>()
               << "  " << std::left << std::setw(8) << p["unit"].get<std::string>() << p["samples"].get<std::uint64_t>()
               << (p["warnings"].empty() ? "" : "  (see warnings: light this estimator cannot sample)") << "\n";
+    if (p.contains("bias_estimate") && !p["bias_estimate"].is_null())
+      std::cout << "  bias estimate " << std::setprecision(3) << p["bias_estimate"].get<double>() << " +- "
+                << p["bias_std_error"].get<double>() << ", 95 % interval [" << std::setprecision(6)
+                << p["ci95"][0].get<double>() << ", " << p["ci95"][1].get<double>() << "] (noise and bias)\n";
     if (p.contains("min"))
       std::cout << "  grid " << p["counts"][0] << "x" << p["counts"][1] << ": min " << std::setprecision(6)
                 << p["min"].get<double>() << ", mean " << p["mean"].get<double>() << ", max " << p["max"].get<double>()
