@@ -101,9 +101,15 @@ nlohmann::ordered_json probe_json(const ProbeResult& r) {
     if (p.scotopic)
       j["scotopic_value"] = r.points[0].scotopic.mean(), j["scotopic_std_error"] = r.points[0].scotopic.standard_error();
   }
+  std::uint64_t non_finite = 0;
+  for (const auto& pt : r.points) non_finite += pt.non_finite;
   j["samples"] = samples;
+  j["non_finite_samples"] = non_finite;
   j["time_s"] = r.time_s;
   j["warnings"] = r.warnings;
+  if (non_finite)
+    j["warnings"].push_back(std::to_string(non_finite) + " samples were not finite (NaN or infinite) and were counted "
+                            "as 0: an estimator fault, so this value is not to be trusted");
   return j;
 }
 

@@ -132,6 +132,11 @@ int run(const RenderOptions& opt) {
   meta.seed = settings.seed;
   meta.scene_file = d.file;
   meta.extra["candela.pathsTraced"] = std::to_string(stats.paths);
+  meta.extra["candela.nonFiniteSamples"] = std::to_string(film.non_finite_samples());
+  if (film.non_finite_samples())
+    std::cerr << "candela render: warning: " << film.non_finite_samples()
+              << " samples were not finite (NaN or infinite) and were counted as 0: an estimator fault, so the image "
+                 "is not to be trusted\n";
   if (stats.rays.shadow_skipped) {
     meta.extra["candela.shadowRaysSkipped"] = std::to_string(stats.rays.shadow_skipped);
     std::cerr << "candela render: shadow photons decided " << stats.rays.shadow_skipped << " of "

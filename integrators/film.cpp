@@ -20,17 +20,22 @@ void Film::add_splat(int x, int y, const SampledSpectrum& radiance, const Sample
   const SampledXyzBar bar = sample_xyz_bar(lambda);
   const std::size_t nb = bins_ ? bins_->bin_count() : 0;
   double xyz[3] = {0, 0, 0};
+  bool bad = false;
   for (int i = 0; i < SampledSpectrum::kSize; ++i) {
     const double pdf = lambda.pdf(i);
     if (pdf == 0.0) continue;
     double w = static_cast<double>(radiance[i]) / (pdf * SampledSpectrum::kSize);
-    if (!std::isfinite(w)) w = 0.0;
+    if (!std::isfinite(w)) {
+      w = 0.0;
+      bad = true;
+    }
     xyz[0] += bar.x[i] * w, xyz[1] += bar.y[i] * w, xyz[2] += bar.z[i] * w;
     if (nb > 0)
       if (const auto b = bins_->bin_of(lambda[i]))
         std::atomic_ref<double>(splat_spectral_[index(x, y) * nb + *b]).fetch_add(w / bins_->step_nm());
   }
   for (int c = 0; c < 3; ++c) std::atomic_ref<double>(splat_xyz_[index(x, y) * 3 + c]).fetch_add(kKm * xyz[c]);
+  if (bad) std::atomic_ref<std::uint64_t>(non_finite_).fetch_add(1, std::memory_order_relaxed);
   std::atomic_ref<bool>(has_splats_).store(true, std::memory_order_relaxed);
 }
 
@@ -39,11 +44,15 @@ void Film::add_sample(int x, int y, const SampledSpectrum& radiance, const Sampl
   double xyz[3] = {0, 0, 0};
   Pixel& p = pixels_[index(x, y)];
   const std::size_t nb = bins_ ? bins_->bin_count() : 0;
+  bool bad = false;
   for (int i = 0; i < SampledSpectrum::kSize; ++i) {
     const double pdf = lambda.pdf(i);
     if (pdf == 0.0) continue;
     double w = static_cast<double>(radiance[i]) / (pdf * SampledSpectrum::kSize);
-    if (!std::isfinite(w)) w = 0.0;  // never let one bad sample poison a pixel
+    if (!std::isfinite(w)) {  // never let one bad sample poison a pixel, nor pass unseen
+      w = 0.0;
+      bad = true;
+    }
     xyz[0] += bar.x[i] * w, xyz[1] += bar.y[i] * w, xyz[2] += bar.z[i] * w;
     if (nb > 0) {
       if (const auto b = bins_->bin_of(lambda[i])) spectral_[index(x, y) * nb + *b] += w / bins_->step_nm();
@@ -52,6 +61,7 @@ void Film::add_sample(int x, int y, const SampledSpectrum& radiance, const Sampl
   for (int c = 0; c < 3; ++c) p.sum[c] += kKm * xyz[c];
   p.sum_y2 += (kKm * xyz[1]) * (kKm * xyz[1]);
   ++p.n;
+  if (bad) std::atomic_ref<std::uint64_t>(non_finite_).fetch_add(1, std::memory_order_relaxed);
 }
 
 void Film::xyz(int x, int y, double out[3]) const {

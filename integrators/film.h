@@ -37,6 +37,9 @@ class Film {
   void add_splat(int x, int y, const SampledSpectrum& radiance, const SampledWavelengths& lambda);
   void set_splat_scale(double scale) { splat_scale_ = scale; }
   bool has_splats() const { return has_splats_; }
+  // Estimates (or splats) with a non-finite value at some wavelength: counted, and their non-finite values left out
+  // (added as 0), so that one bad sample neither poisons a pixel nor goes unseen.
+  std::uint64_t non_finite_samples() const { return non_finite_; }
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -68,6 +71,7 @@ class Film {
   std::vector<double> splat_xyz_, splat_spectral_;  // allocated by the first splat's pixel count; added atomically
   double splat_scale_ = 1.0;
   bool has_splats_ = false;
+  std::uint64_t non_finite_ = 0;  // added atomically (samples of different pixels come from different threads)
 };
 
 }  // namespace candela

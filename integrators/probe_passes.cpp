@@ -27,9 +27,12 @@ void run_probe_passes(const std::vector<ProbePoint>& points, const ProbeRunSetti
     bool all_converged = true;
     for (std::size_t k = 0; k < points.size(); ++k) {
       ProbePointResult& out = run.probes[points[k].probe].points[points[k].index];
-      out.photopic.add(values[k].photopic);
-      out.scotopic.add(values[k].scotopic);
-      if (radius2_scale) out.photopic_bias.add(values[k].photopic, t);
+      const bool finite = std::isfinite(values[k].photopic) && std::isfinite(values[k].scotopic);
+      out.non_finite += !finite;
+      const double photopic = finite ? values[k].photopic : 0.0, scotopic = finite ? values[k].scotopic : 0.0;
+      out.photopic.add(photopic);
+      out.scotopic.add(scotopic);
+      if (radius2_scale) out.photopic_bias.add(photopic, t);
       if (!settings.rel_error) continue;
       const double se = out.photopic.standard_error();
       double total = se;

@@ -86,11 +86,12 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
       std::uint64_t first, last;
       RunningStatistics photopic, scotopic;
       double seconds = 0.0;
+      std::uint64_t non_finite = 0;
     };
     std::vector<Chunk> chunks;
     for (std::size_t k : work)
       for (std::uint64_t f = done[k]; f < target[k]; f += kChunk)
-        chunks.push_back({k, f, std::min(target[k], f + kChunk), {}, {}, 0.0});
+        chunks.push_back({k, f, std::min(target[k], f + kChunk), {}, {}, 0.0, 0});
     tbb::parallel_for(std::size_t{0}, chunks.size(), [&](std::size_t c) {
       Chunk& ch = chunks[c];
       const ProbePoint& q = points[ch.point];
@@ -100,8 +101,10 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
         SampleStream stream(settings.seed, key, s);
         const ProbeValue v = q.luminance ? estimator.luminance(q.position, q.direction, q.aperture, stream)
                                          : estimator.illuminance(q.position, q.normal, stream);
-        ch.photopic.add(std::isfinite(v.photopic) ? v.photopic : 0.0);
-        ch.scotopic.add(std::isfinite(v.scotopic) ? v.scotopic : 0.0);
+        const bool finite = std::isfinite(v.photopic) && std::isfinite(v.scotopic);
+        ch.non_finite += !finite;
+        ch.photopic.add(finite ? v.photopic : 0.0);
+        ch.scotopic.add(finite ? v.scotopic : 0.0);
       }
       ch.seconds = std::chrono::duration<double>(clock::now() - t0).count();
     });
@@ -111,6 +114,7 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
       ProbePointResult& out = run.probes[q.probe].points[q.index];
       out.photopic.merge(ch.photopic);
       out.scotopic.merge(ch.scotopic);
+      out.non_finite += ch.non_finite;
       point_time[ch.point] += ch.seconds;
     }
     for (std::size_t k = 0; k < points.size(); ++k) probe_time[points[k].probe] += point_time[k];

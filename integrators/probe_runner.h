@@ -53,6 +53,8 @@ struct ProbePointResult {
   RunningStatistics photopic, scotopic;
   // Progressive estimators (sppm) only: the bias of photopic's mean, estimated from its passes.
   ProgressiveBiasFit photopic_bias;
+  // Samples (or passes) whose value was not finite: counted and added as 0, never silently.
+  std::uint64_t non_finite = 0;
 };
 
 struct ProbeResult {

@@ -99,6 +99,7 @@ TEST(MeasureCommand, WritesJsonCsvAndFalseColour) {
   EXPECT_NEAR(integrator["parameters"]["roulette_threshold"].get<double>(), 0.1, 1e-7);  // the probes' default
   EXPECT_EQ(integrator["parameters"]["max_depth"].get<int>(), 16);
   EXPECT_TRUE(j["probes"][0]["warnings"].empty());
+  EXPECT_EQ(j["probes"][0]["non_finite_samples"].get<std::uint64_t>(), 0u);
   EXPECT_TRUE(fs::exists(csv));
   EXPECT_TRUE(fs::exists(png));
 
