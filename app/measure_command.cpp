@@ -59,6 +59,11 @@ nlohmann::ordered_json probe_json(const ProbeResult& r) {
   const auto stats_of = [](const ProbePointResult& pt) {
     const RunningStatistics& s = pt.photopic;
     nlohmann::ordered_json o{{"value", s.mean()}, {"std_error", s.standard_error()}};
+    if (s.count() < 2) {  // no error estimate from fewer than 2 samples: unknown, not 0
+      o["std_error"] = nullptr;
+      o["ci95"] = nullptr;
+      return o;
+    }
     if (pt.photopic_bias.count() == 0) {
       o["ci95"] = {s.mean() - 1.959964 * s.standard_error(), s.mean() + 1.959964 * s.standard_error()};
       return o;
@@ -89,8 +94,15 @@ nlohmann::ordered_json probe_json(const ProbeResult& r) {
     const double n = static_cast<double>(r.points.size());
     const double mean = sum / n;
     j["value"] = mean;  // the grid's mean illuminance
-    j["std_error"] = std::sqrt(var_sum) / n;
-    j["ci95"] = {mean - 1.959964 * std::sqrt(var_sum) / n, mean + 1.959964 * std::sqrt(var_sum) / n};
+    bool known = true;
+    for (const auto& pt : r.points) known = known && pt.photopic.count() >= 2;
+    if (known) {
+      j["std_error"] = std::sqrt(var_sum) / n;
+      j["ci95"] = {mean - 1.959964 * std::sqrt(var_sum) / n, mean + 1.959964 * std::sqrt(var_sum) / n};
+    } else {  // a point with fewer than 2 samples has no error estimate
+      j["std_error"] = nullptr;
+      j["ci95"] = nullptr;
+    }
     j["min"] = lo, j["mean"] = mean, j["max"] = hi;
     j["uniformity_u0"] = mean > 0 ? lo / mean : 0.0;
     j["points"] = points;
@@ -113,13 +125,25 @@ nlohmann::ordered_json probe_json(const ProbeResult& r) {
   return j;
 }
 
+// A JSON number as text, or `unknown` for null (an error bar from fewer than 2 samples).
+std::string number_or(const nlohmann::ordered_json& v, const char* unknown, int precision) {
+  if (v.is_null()) return unknown;
+  std::ostringstream s;
+  s << std::setprecision(precision) << v.get<double>();
+  return s.str();
+}
+const nlohmann::ordered_json kNull;
+const nlohmann::ordered_json& ci_end(const nlohmann::ordered_json& p, int end) {
+  return p["ci95"].is_null() ? kNull : p["ci95"][end];
+}
+
 void print_table(const nlohmann::ordered_json& probes) {
   std::cout << std::left << std::setw(20) << "probe" << std::setw(14) << "quantity" << std::right << std::setw(14)
             << "value" << std::setw(12) << "std error" << "  unit    samples\n";
   for (const auto& p : probes) {
     std::cout << std::left << std::setw(20) << p["name"].get<std::string>() << std::setw(14)
               << p["quantity"].get<std::string>() << std::right << std::setw(14) << std::setprecision(6)
-              << p["value"].get<double>() << std::setw(12) << std::setprecision(3) << p["std_error"].get<double>()
+              << p["value"].get<double>() << std::setw(12) << number_or(p["std_error"], "unknown", 3)
               << "  " << std::left << std::setw(8) << p["unit"].get<std::string>() << p["samples"].get<std::uint64_t>()
               << (p["warnings"].empty() ? "" : "  (see warnings: light this estimator cannot sample)") << "\n";
     if (p.contains("bias_estimate") && !p["bias_estimate"].is_null())
@@ -151,12 +175,14 @@ std::string csv_of(const nlohmann::ordered_json& probes) {
       for (const auto& q : p["points"])
         s << p["name"].get<std::string>() << "," << p["quantity"].get<std::string>() << "," << p["unit"].get<std::string>()
           << "," << k++ << "," << q["position"][0] << "," << q["position"][1] << "," << q["position"][2] << ","
-          << q["value"].get<double>() << "," << q["std_error"].get<double>() << "," << q["ci95"][0] << "," << q["ci95"][1]
+          << q["value"].get<double>() << "," << number_or(q["std_error"], "", 10) << "," << number_or(ci_end(q, 0), "", 10)
+          << "," << number_or(ci_end(q, 1), "", 10)
           << "," << p["samples"].get<std::uint64_t>() / p["points"].size() << "\n";
     } else {
       s << p["name"].get<std::string>() << "," << p["quantity"].get<std::string>() << "," << p["unit"].get<std::string>()
-        << ",,,,," << p["value"].get<double>() << "," << p["std_error"].get<double>() << "," << p["ci95"][0] << ","
-        << p["ci95"][1] << "," << p["samples"].get<std::uint64_t>() << "\n";
+        << ",,,,," << p["value"].get<double>() << "," << number_or(p["std_error"], "", 10) << ","
+        << number_or(ci_end(p, 0), "", 10) << "," << number_or(ci_end(p, 1), "", 10) << ","
+        << p["samples"].get<std::uint64_t>() << "\n";
     }
   }
   return s.str();

@@ -125,7 +125,8 @@ int run(const RenderOptions& opt) {
   for (const auto& p : integrator->parameters()) meta.extra["candela.integrator." + p.name] = p.value;
   meta.extra["candela.integratorReason"] = plan.reason;
   meta.extra["candela.stderrMeaning"] =
-      integrator->error_meaning() + (film.has_splats() ? "; splatted light is not included" : "");
+      integrator->error_meaning() + (film.has_splats() ? "; splatted light is not included" : "") +
+      "; 0 where a pixel has fewer than 2 samples (unknown)";
   for (std::size_t i = 0; i < image_warnings.size(); ++i)
     meta.extra["candela.warning" + std::to_string(i)] = image_warnings[i];
   meta.render_time_seconds = stats.seconds;
@@ -153,8 +154,13 @@ int run(const RenderOptions& opt) {
   for (int y = 0; y < c.height; ++y)
     for (int x = 0; x < c.width; ++x) {
       const double lum = image.xyz(x, y).y;
-      if (lum > 0.0 && std::isfinite(lum)) relative.push_back(image.y_standard_error(x, y) / lum);
+      // A pixel with fewer than 2 samples has no error estimate (its stderr.Y is 0 for "unknown", not certainty).
+      if (lum > 0.0 && std::isfinite(lum) && film.samples(x, y) >= 2) relative.push_back(image.y_standard_error(x, y) / lum);
     }
+  if (min_spp < 2) {
+    std::cerr << "candela render: relative standard error of Y unknown where a pixel has fewer than 2 samples "
+                 "(its stderr.Y is 0 there; render more samples for an error bar)\n";
+  }
   if (!relative.empty()) {
     auto mid = relative.begin() + static_cast<std::ptrdiff_t>(relative.size() / 2);
     std::nth_element(relative.begin(), mid, relative.end());

@@ -110,5 +110,30 @@ TEST(MeasureCommand, WritesJsonCsvAndFalseColour) {
   EXPECT_EQ(test::run_candela("measure " + (dir / "missing.json").string()).exit_code, 2);
 }
 
+// With one sample per point there is no error estimate: the table says "unknown" and the JSON has null, never 0.
+TEST(MeasureCommand, OneSampleHasAnUnknownErrorNotZero) {
+  const fs::path dir = fs::path(testing::TempDir()) / "candela_measure_one";
+  fs::create_directories(dir);
+  const fs::path scene = dir / "scene.json", json = dir / "out.json", csv = dir / "out.csv";
+  std::ofstream(scene) << R"({
+    "lights": [{"type": "point", "position": [0, 2, 0], "spectrum": "A", "intensity": 1000}],
+    "probes": [{"name": "desk", "type": "illuminance", "position": [0, 0, 0], "normal": [0, 1, 0]},
+               {"name": "plane", "type": "illuminance_grid", "corner": [-1, 0, -1], "edge1": [2, 0, 0], "edge2": [0, 0, 2],
+                "counts": [2, 2], "normal": [0, 1, 0]}]
+  })";
+  const auto r = test::run_candela("measure " + scene.string() + " --samples 1 --json " + json.string() + " --csv " +
+                                   csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("unknown"), std::string::npos) << r.out;
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  for (const auto& p : j["probes"]) {
+    EXPECT_TRUE(p["std_error"].is_null()) << p["name"];
+    EXPECT_TRUE(p["ci95"].is_null()) << p["name"];
+    EXPECT_GT(p["value"].get<double>(), 0.0) << p["name"];
+  }
+  EXPECT_TRUE(fs::exists(csv));
+}
+
 }  // namespace
 }  // namespace candela
