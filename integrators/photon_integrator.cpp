@@ -190,8 +190,7 @@ RenderStats PhotonIntegrator::render(const PerspectiveCamera& camera, const Rend
   const int w = camera.width(), h = camera.height();
   // One pass per sample per pixel; a stop keeps whole passes (the first always runs).
   for (int pass = 0; pass < settings.spp; ++pass) {
-    if (pass > 0 && ((control.cancel && control.cancel->load()) ||
-                     (control.time_limit_s > 0.0 && elapsed() > control.time_limit_s))) {
+    if (pass > 0 && control.stop_requested(elapsed())) {
       stats.stopped_early = true;
       break;
     }

@@ -22,11 +22,6 @@ RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, co
   stats.spp_requested = settings.spp;
   std::atomic<bool> stop{false};
   std::atomic<std::uint64_t> camera_rays{0}, bounce_rays{0}, shadow_rays{0};
-  const auto should_stop = [&] {
-    if (control.cancel && control.cancel->load()) return true;
-    if (control.time_limit_s > 0.0 && elapsed() > control.time_limit_s) return true;
-    return false;
-  };
   const int w = camera.width(), h = camera.height();
   // Passes of a few samples each: stopping keeps whole passes (and any tiles
   // done of the next). The first pass is one sample per pixel and always runs
@@ -57,7 +52,7 @@ RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, co
       camera_rays.fetch_add(rays.camera, std::memory_order_relaxed);
       bounce_rays.fetch_add(rays.bounce, std::memory_order_relaxed);
       shadow_rays.fetch_add(rays.shadow, std::memory_order_relaxed);
-      if (should_stop()) stop = true;
+      if (control.stop_requested(elapsed())) stop = true;
     });
     if (!stop || !cancellable) ++stats.passes_completed;
     if (control.progress) control.progress(static_cast<double>(last) / settings.spp, elapsed());

@@ -22,6 +22,11 @@ struct RenderControl {
   std::function<void(double, double)> progress;
   // Instrumentation: shown every ray cast, from the rendering threads (see RayObserver).
   RayObserver* observer = nullptr;
+
+  // Cancelled, or past the time limit after elapsed_s seconds.
+  bool stop_requested(double elapsed_s) const {
+    return (cancel && cancel->load()) || (time_limit_s > 0.0 && elapsed_s > time_limit_s);
+  }
 };
 
 struct RenderStats {

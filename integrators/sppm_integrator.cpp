@@ -249,8 +249,7 @@ RenderStats SppmIntegrator::render(const PerspectiveCamera& camera, const Render
   points.resize(pixels);
   VisiblePointGrid grid;
   for (int pass = 0; pass < settings.spp; ++pass) {
-    if (pass > 0 && ((control.cancel && control.cancel->load()) ||
-                     (control.time_limit_s > 0.0 && elapsed() > control.time_limit_s))) {
+    if (pass > 0 && control.stop_requested(elapsed())) {
       stats.stopped_early = true;
       break;
     }

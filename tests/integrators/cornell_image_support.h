@@ -18,6 +18,7 @@
 #include "integrators/camera.h"
 #include "integrators/film.h"
 #include "integrators/renderer.h"
+#include "integrators/running_statistics.h"
 #include "photometry/photometric_constants.h"
 #include "scenes/scene_loader.h"
 #include "spectral/cie_observer.h"
@@ -102,6 +103,28 @@ inline double region_standard_error(const Film& f, const Region& r) {
     var += e * e;
   }
   return std::sqrt(var) / static_cast<double>(r.pixels.size());
+}
+
+// Each region's mean from a pass-based integrator (the spread of its per-pass means, over_passes[i]) against the
+// path tracer's (independent pixels): within 4 combined standard errors plus a one-sided bias allowance, lower by
+// low_allowance or higher by high_allowance of the path tracer's value. Prints a line per region.
+inline void expect_regions_agree(const Film& path_film, const std::vector<RunningStatistics>& over_passes,
+                                 const std::vector<Region>& regions, double low_allowance, double high_allowance,
+                                 const char* what) {
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    const double p = region_mean(path_film, regions[i]), sp = region_standard_error(path_film, regions[i]);
+    const double q = over_passes[i].mean(), sq = over_passes[i].standard_error();
+    ASSERT_GT(sp, 0.0) << regions[i].name;
+    ASSERT_GT(sq, 0.0) << regions[i].name;
+    const double sigma = std::sqrt(sp * sp + sq * sq);
+    const double low = 4.0 * sigma + low_allowance * p, high = 4.0 * sigma + high_allowance * p;
+    std::printf("%-12s %4zu px  path %9.4f +- %7.4f  %s %9.4f +- %7.4f  diff %+6.2f sigma %+6.2f %% (+- %.2f %%)  "
+                "allowed -%.1f %% .. +%.1f %%\n",
+                regions[i].name.c_str(), regions[i].pixels.size(), p, sp, what, q, sq, (q - p) / sigma,
+                100.0 * (q - p) / p, 100.0 * sigma / p, 100.0 * low / p, 100.0 * high / p);
+    EXPECT_GT(q, p - low) << regions[i].name << ": " << what << " " << q << " vs path " << p;
+    EXPECT_LT(q, p + high) << regions[i].name << ": " << what << " " << q << " vs path " << p;
+  }
 }
 
 // A sample at wavelength l adds w to Y through y-bar(l) and w / step to its bin, so the bins sum to w K_m times

@@ -367,20 +367,7 @@ TEST(SppmRender, CornellBoxRegionsAgreeWithThePathTracer) {
     for (std::size_t i = 0; i < all.size(); ++i) over_passes[i].add(region_mean(f, all[i]));
   }
   constexpr double kLowAllowance = 0.15, kHighAllowance = 0.03;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    const double p = region_mean(path_film, all[i]), sp = region_standard_error(path_film, all[i]);
-    const double q = over_passes[i].mean(), sq = over_passes[i].standard_error();
-    ASSERT_GT(sp, 0.0) << all[i].name;
-    ASSERT_GT(sq, 0.0) << all[i].name;
-    const double sigma = std::sqrt(sp * sp + sq * sq);
-    const double low = 4.0 * sigma + kLowAllowance * p, high = 4.0 * sigma + kHighAllowance * p;
-    std::printf("%-12s %4zu px  path %9.4f +- %7.4f  sppm %9.4f +- %7.4f  diff %+6.2f sigma %+6.2f %% (+- %.2f %%)  "
-                "allowed -%.1f %% .. +%.1f %%\n",
-                all[i].name.c_str(), all[i].pixels.size(), p, sp, q, sq, (q - p) / sigma, 100.0 * (q - p) / p,
-                100.0 * sigma / p, 100.0 * low / p, 100.0 * high / p);
-    EXPECT_GT(q, p - low) << all[i].name << ": sppm " << q << " vs path " << p;
-    EXPECT_LT(q, p + high) << all[i].name << ": sppm " << q << " vs path " << p;
-  }
+  test::expect_regions_agree(path_film, over_passes, all, kLowAllowance, kHighAllowance, "sppm");
 }
 
 
