@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <glm/geometric.hpp>
@@ -49,7 +50,17 @@ std::optional<Cone> visible_cone(const Sphere& sphere, const glm::vec3& ref) {
   const glm::dvec3 to_center = glm::dvec3(sphere.center) - glm::dvec3(ref);
   const double d2 = glm::dot(to_center, to_center);
   const double r = sphere.radius;
-  if (d2 <= r * r) return std::nullopt;  // inside or on the sphere
+  // A point on the sphere (a path vertex on its surface) is a float rounding of the exact point: up to
+  // sqrt(3) / 2 ulp of its largest coordinate off the surface, outside as often as inside. Seen from outside, the
+  // cone would reach 90 degrees and its "nearer point" would be ref itself, so the far side (all that such a point
+  // sees) would never be sampled although pdf_solid_angle claims it: emission of an enclosing sphere seen from its
+  // own wall was lost (a closed emissive sphere of reflectance 0.5 read 1.84 instead of 2). Points within 4 float
+  // epsilons of the largest coordinate of the surface are on it and take area sampling, as inside points do.
+  const double magnitude = std::max({std::abs(static_cast<double>(sphere.center.x)),
+                                     std::abs(static_cast<double>(sphere.center.y)),
+                                     std::abs(static_cast<double>(sphere.center.z))}) + r;
+  const double on_surface = r + 4.0 * static_cast<double>(std::numeric_limits<float>::epsilon()) * magnitude;
+  if (d2 <= on_surface * on_surface) return std::nullopt;  // inside or on the sphere
   Cone cone;
   cone.distance = std::sqrt(d2);
   cone.axis = to_center / cone.distance;
