@@ -19,6 +19,7 @@
 #include "candela/default_scene.h"
 #include "imaging/display_pipeline.h"
 #include "imaging/exr_writer.h"
+#include "imaging/firefly_statistics.h"
 #include "imaging/ocio_config.h"
 #include "imaging/png_writer.h"
 #include "app/integrator_options.h"
@@ -143,6 +144,18 @@ int run(const RenderOptions& opt) {
     std::cerr << "candela render: shadow photons decided " << stats.rays.shadow_skipped << " of "
               << stats.rays.shadow_skipped + stats.rays.shadow << " next-event visibilities without a shadow ray\n";
   }
+  // Firefly statistics of the film's pixel luminances (Y), so that a heavier estimator tail shows as a number.
+  std::vector<double> luminance;
+  luminance.reserve(static_cast<std::size_t>(c.width) * static_cast<std::size_t>(c.height));
+  for (int y = 0; y < c.height; ++y)
+    for (int x = 0; x < c.width; ++x) luminance.push_back(image.xyz(x, y).y);
+  const FireflyStatistics fireflies = firefly_statistics(luminance);
+  meta.extra["candela.fireflyMaxOverMedian"] = firefly_ratio_text(fireflies.max_over_median);
+  meta.extra["candela.fireflyP999OverMedian"] = firefly_ratio_text(fireflies.p999_over_median);
+  meta.extra["candela.fireflyMedianY"] = firefly_ratio_text(fireflies.median);
+  std::cerr << "candela render: firefly statistics: max / median Y " << firefly_ratio_text(fireflies.max_over_median)
+            << ", 99.9th percentile / median " << firefly_ratio_text(fireflies.p999_over_median) << " (median Y "
+            << fireflies.median << " cd/m2, max " << fireflies.max << " cd/m2)\n";
   meta.extra["candela.samplesRequested"] = std::to_string(settings.spp);
   meta.extra["candela.stoppedEarly"] = stats.stopped_early ? "true" : "false";
   const auto written = write_exr(opt.output, image, meta);

@@ -12,6 +12,7 @@ candela_library(imaging
     exr_spectral_layout.cpp
     exr_writer.cpp
     false_colour.cpp
+    firefly_statistics.cpp
     non_finite_values.cpp
     ocio_color_conversion.cpp
     ocio_config.cpp
