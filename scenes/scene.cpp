@@ -38,7 +38,11 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection se
       } else {
         const auto& m = std::get<TriangleMesh>(shape.geometry);
         for (const auto& p : m.positions) grow(p, 0);
+        const std::size_t before = s->geometry_->warnings().size();
         id = s->geometry_->add_mesh(m);
+        // Dropped (zero-area) triangles, named by the scene file and the shape's key.
+        const auto& w = s->geometry_->warnings();
+        for (std::size_t k = before; k < w.size(); ++k) s->warnings_.push_back(d.file + ": " + shape.key_path + ": " + w[k]);
       }
       shape_ids.push_back(id);
     } catch (const std::invalid_argument& e) {
@@ -115,8 +119,7 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection se
   }
   s->sampler_ = LightSampler(s->lights_, selection);
   s->emission_sampler_ = LightSampler(s->lights_, LightSelection::power);
-  s->warnings_ = d.warnings;
-  for (const auto& w : s->geometry_->warnings()) s->warnings_.push_back(w);
+  s->warnings_.insert(s->warnings_.begin(), d.warnings.begin(), d.warnings.end());
   return s;
 }
 
