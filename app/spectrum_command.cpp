@@ -6,6 +6,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "app/spectrum_spec.h"
@@ -59,8 +60,15 @@ void print_text(const nlohmann::json& j) {
     std::cout << "CCT                 " << std::setprecision(1) << j["cct_K"].get<double>() << " K (Duv "
               << std::setprecision(5) << j["duv"].get<double>() << ")\n";
   }
-  std::cout << "luminous efficacy   " << std::setprecision(3) << j["efficacy_lm_per_W"].get<double>()
-            << " lm/W photopic, " << j["scotopic_efficacy_lm_per_W"].get<double>() << " lm/W scotopic\n";
+  // Three decimals, or three significant digits below 0.1 lm/W (a 500 K blackbody's 4.19e-13 lm/W is not 0.000).
+  const auto efficacy = [](double v) {
+    std::ostringstream o;
+    if (v != 0.0 && std::abs(v) < 0.1) o << std::defaultfloat << std::setprecision(3) << v;
+    else o << std::fixed << std::setprecision(3) << v;
+    return o.str();
+  };
+  std::cout << "luminous efficacy   " << efficacy(j["efficacy_lm_per_W"].get<double>()) << " lm/W photopic, "
+            << efficacy(j["scotopic_efficacy_lm_per_W"].get<double>()) << " lm/W scotopic\n";
   if (j.contains("luminance_cd_per_m2")) {
     std::cout << std::defaultfloat << std::setprecision(6);
     std::cout << "radiance            " << j["radiance_W_per_m2_sr"].get<double>() << " W/(m2 sr)\n";

@@ -64,6 +64,9 @@ TEST(BlackbodyLocus, SpectrumCommandFollowsThePlanckianLocusFrom500To50000K) {
       const auto text = test::run_candela(std::string("spectrum ") + spec);
       EXPECT_EQ(text.exit_code, 0);
       EXPECT_NE(text.out.find("CCT                 n/a"), std::string::npos) << text.out;
+      // Its efficacy, 4.19e-13 lm/W, is printed as such, not as 0.000.
+      EXPECT_NEAR(j["efficacy_lm_per_W"].get<double>(), 4.19e-13, 0.01e-13);
+      EXPECT_NE(text.out.find("luminous efficacy   4.19e-13 lm/W photopic"), std::string::npos) << text.out;
     }
   }
 }

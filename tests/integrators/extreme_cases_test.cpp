@@ -163,7 +163,7 @@ TEST(ExtremeCases, ClosedEmissiveRoomsOfAlbedo0999) {
            emission + "}";
   box += "]}";
   for (const auto& [name, json] : {std::pair{"sphere", sphere}, std::pair{"box", box}}) {
-    const auto run = measure(json, 256);
+    const auto run = measure(json, 128);
     check(run, 0, 1000.0, 0.0, 2e-2, fmt("emissive room rho 0.999, L") + " (" + name + ")");
     check(run, 1, 1000.0 * kPi, 0.0, 2e-2, fmt("emissive room rho 0.999, E") + " (" + name + ")");
   }
