@@ -23,7 +23,7 @@ std::string describe(const nlohmann::json& v) {
 std::string range_text(const NumberRange& r) {
   std::ostringstream s;
   if (r.min > -1e300 && r.max < 1e300)
-    s << " in [" << r.min << ", " << r.max << "]";
+    s << " in " << (r.min_exclusive ? "(" : "[") << r.min << ", " << r.max << "]";
   else if (r.min > -1e300)
     s << (r.min_exclusive ? " > " : " >= ") << r.min;
   else if (r.max < 1e300)
@@ -120,7 +120,8 @@ glm::vec3 JsonObject::vec3(const std::string& key) {
   if (!v.is_array() || v.size() != 3) error(file_, key_path(key), "an array of 3 numbers", &v);
   glm::vec3 r;
   for (int i = 0; i < 3; ++i)
-    r[i] = static_cast<float>(json_number(v[static_cast<std::size_t>(i)], key_path(key) + "[" + std::to_string(i) + "]", file_, {}));
+    r[i] = static_cast<float>(json_number(v[static_cast<std::size_t>(i)], key_path(key) + "[" + std::to_string(i) + "]",
+                                          file_, {-3.4e38, 3.4e38}));  // what a float holds
   return r;
 }
 

@@ -1,6 +1,7 @@
 #include "scenes/scene_loader.h"
 
 #include <filesystem>
+#include <glm/geometric.hpp>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "photometry/photometry.h"
 #include "scenes/gltf_loader.h"
 #include "scenes/json_reader.h"
+#include "scenes/json_document.h"
 #include "scenes/material_parser.h"
 #include "scenes/probe_parser.h"
 #include "scenes/spectrum_parser.h"
@@ -31,6 +33,11 @@ CameraDescription parse_camera(JsonObject o) {
   c.up = o.vec3_or("up", c.up);
   c.fov_deg = static_cast<float>(o.number_or("fov", c.fov_deg, {0.0, 180.0, true}));
   if (c.fov_deg >= 180.0f) o.fail("fov", "a vertical field of view in (0, 180) degrees");
+  // The same degeneracies PerspectiveCamera rejects, here where the key can be named.
+  const glm::vec3 view = c.look_at - c.position;
+  if (!(glm::length(view) > 0.0f)) o.fail("look_at", "a point other than camera.position (the view direction is zero)");
+  if (!(glm::length(glm::cross(glm::normalize(view), c.up)) > 1e-6f * glm::length(c.up)))
+    o.fail("up", "a direction neither zero nor parallel to the view direction (look_at - position)");
   if (o.has("resolution")) {
     const auto r = o.numbers("resolution", {1.0, 65536.0});
     if (r.size() != 2 || r[0] != static_cast<int>(r[0]) || r[1] != static_cast<int>(r[1]))
@@ -251,19 +258,7 @@ bool is_gltf_shape(const nlohmann::json& j) {
 }  // namespace
 
 SceneDescription parse_scene(const std::string& text, const std::string& file) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is the offset of the error: report it as line and column.
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') ++line, col = 1;
-      else ++col;
-    }
-    throw SceneError(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": JSON syntax error: " +
-                     std::string(e.what()).substr(std::string(e.what()).find(':') + 2));
-  }
+  const nlohmann::json j = parse_json_document(text, file);
   SceneDescription scene;
   scene.file = file;
   JsonObject top(j, "", file);
