@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstdlib>
 
+#include "app/numeric_option.h"
+
 namespace candela {
 
 void add_integrator_options(CLI::App& command, IntegratorOptions& o) {
@@ -13,23 +15,23 @@ void add_integrator_options(CLI::App& command, IntegratorOptions& o) {
                      "else auto")
       ->check(CLI::IsMember({"auto", "path", "photon", "sppm"}));
   command.add_option("--photons", o.photons, "photon: photons emitted per pass for the global map (default 50000)")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 32));
+      ->check(unsigned_in(1, std::uint64_t{1} << 32));
   command.add_option("--caustic-photons", o.caustic_photons,
                      "photon: photons emitted per pass for the caustic map (default 200000)")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 32));
-  command.add_option("--k", o.k, "photon: nearest photons per radiance estimate (default 50)")->check(CLI::Range(2, 100000));
+      ->check(unsigned_in(1, std::uint64_t{1} << 32));
+  command.add_option("--k", o.k, "photon: nearest photons per radiance estimate (default 50)")->check(integer_in(2, 100000));
   command.add_option("--gather-rays", o.gather_rays, "photon: final-gather rays per camera or probe sample (default 4)")
-      ->check(CLI::Range(0, 4096));
+      ->check(integer_in(0, 4096));
   command.add_option("--kernel", o.kernel, "photon: density kernel, epanechnikov (default) or cone")
       ->check(CLI::IsMember({"epanechnikov", "cone"}));
   command.add_option("--alpha", o.alpha, "sppm: radius reduction per pass, r^2 *= (i + alpha) / (i + 1) (default 2/3)")
-      ->check(CLI::Range(0.01, 0.99));
+      ->check(number_in(0.01, 0.99));
   command.add_option("--initial-radius", o.initial_radius,
                      "sppm: the first pass's radius, metres (probes; default 2 % of the scene's bounding radius), or "
                      "pixel footprints (images; default 2)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_in(0.0, 1e6, true));
   command.add_option("--sppm-photons", o.sppm_photons, "sppm: photons per pass (default: the image's pixels; probes 100000)")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 32));
+      ->check(unsigned_in(1, std::uint64_t{1} << 32));
   command.add_flag("--shadow-photons", o.shadow_photons,
                    "photon: skip shadow rays where the lecture's shadow photons agree (an approximation)");
 }

@@ -1,7 +1,6 @@
 #include "app/measure_command.h"
 
 #include <algorithm>
-#include <atomic>
 #include <unistd.h>
 
 #include <cmath>
@@ -21,6 +20,10 @@
 #include "imaging/false_colour.h"
 #include "imaging/png_writer.h"
 #include "app/integrator_options.h"
+#include "app/memory_check.h"
+#include "app/numeric_option.h"
+#include "app/stop_signals.h"
+#include "integrators/photon_tracer.h"
 #include "integrators/probe_runner.h"
 #include "integrators/unsampled_light_check.h"
 #include "scenes/scene_error.h"
@@ -38,9 +41,6 @@ struct MeasureOptions {
   std::string json, csv, false_colour, scale = "linear", convergence;
   IntegratorOptions integrator;
 };
-
-std::atomic<bool> g_measure_interrupted{false};
-extern "C" void on_measure_interrupt(int) { g_measure_interrupted = true; }
 
 struct PointStats {
   double value, std_error;
@@ -158,6 +158,7 @@ void print_table(const nlohmann::ordered_json& probes) {
 }
 
 void write_text_atomically(const std::string& path, const std::string& text) {
+  const StopSignals::Writing writing;  // a second signal now waits for the file to be complete
   write_file_atomically(path, "output", [&](const std::filesystem::path& temp) {
     std::ofstream out(temp, std::ios::binary);
     out << text;
@@ -188,7 +189,7 @@ std::string csv_of(const nlohmann::ordered_json& probes) {
   return s.str();
 }
 
-int run(const MeasureOptions& opt) {
+int run(const MeasureOptions& opt, const StopSignals& signals) {
   const SceneDescription d = load_scene_file(opt.scene);
   if (d.probes.empty()) throw SceneError(d.file + ": probes: expected at least one probe to measure");
   const auto scene = Scene::build(d);
@@ -202,10 +203,17 @@ int run(const MeasureOptions& opt) {
   s.threads = opt.threads;
   s.tracer.max_depth = d.render.max_depth;
   if (d.render.roulette_threshold) s.tracer.roulette_threshold = static_cast<float>(*d.render.roulette_threshold);
-  s.cancel = &g_measure_interrupted;
+  s.cancel = signals.stop_flag();
   const IntegratorSettings integrator_settings = resolve_integrator_settings(opt.integrator, d, s.tracer);
   const IntegratorPlan plan = plan_integrator(*scene, integrator_settings);
   const auto integrator = make_integrator(*scene, integrator_settings, plan);
+  if (plan.kind == IntegratorKind::photon) {
+    const std::uint64_t emitted = (plan.global_map ? integrator_settings.photon.global_photons : 0) +
+                                  (plan.caustic_map ? integrator_settings.photon.caustic_photons : 0);
+    check_memory({{"the photon maps", photon_map_bytes(emitted), std::to_string(emitted) + " photons per pass x 2 x 32 B",
+                   "--photons or --caustic-photons"}},
+                 available_memory_bytes(), "this measurement");
+  }
   const bool passes = integrator->name() != "path";
   // A pass-based integrator counts passes: 16 by default, and at least 16 with a relative-error target (a standard
   // error from fewer passes is itself too uncertain to stop on: the photon integrator's slab case stopped after 4
@@ -238,8 +246,6 @@ int run(const MeasureOptions& opt) {
       std::fflush(stderr);
     }
   };
-  g_measure_interrupted = false;
-  auto previous = std::signal(SIGINT, on_measure_interrupt);
   ProbeRun run = integrator->measure(d.probes, s);
   // Light the path tracer cannot sample (a delta light seen through specular surfaces), named per probe.
   if (!passes) {
@@ -247,7 +253,6 @@ int run(const MeasureOptions& opt) {
     for (std::size_t i = 0; i < run.probes.size() && i < report.probe_warnings.size(); ++i)
       for (const auto& w : report.probe_warnings[i]) run.probes[i].warnings.push_back(w);
   }
-  std::signal(SIGINT, previous);
   if (tty) std::fprintf(stderr, "\n");
 
   nlohmann::ordered_json out;
@@ -265,11 +270,15 @@ int run(const MeasureOptions& opt) {
   for (const auto& p : out["probes"])
     for (const auto& w : p["warnings"])
       std::cerr << "candela measure: warning: probe " << p["name"].get<std::string>() << ": " << w.get<std::string>() << "\n";
-  if (run.stopped_early) std::cerr << "candela measure: stopped early (time limit or Ctrl-C); the figures above are what was computed\n";
+  if (run.stopped_early)
+    std::cerr << "candela measure: stopped early ("
+              << (signals.received() == SIGTERM ? "SIGTERM" : signals.received() ? "SIGINT" : "time limit")
+              << "); the figures above are what was computed\n";
   if (opt.rel_error && !run.converged) std::cerr << "candela measure: warning: not every probe reached the requested relative error\n";
   if (!opt.json.empty()) write_text_atomically(opt.json, out.dump(2) + "\n");
   if (!opt.csv.empty()) write_text_atomically(opt.csv, csv_of(out["probes"]));
   if (!opt.convergence.empty()) write_text_atomically(opt.convergence, convergence.str());
+  std::cout.flush();
   if (!opt.false_colour.empty()) {
     const std::filesystem::path base(opt.false_colour);
     int grids = 0;
@@ -285,10 +294,11 @@ int run(const MeasureOptions& opt) {
       FalseColourOptions fo;
       fo.scale = opt.scale == "log" ? FalseColourScale::logarithmic : FalseColourScale::linear;
       const auto path = grids == 1 ? base : base.parent_path() / (base.stem().string() + "-" + r.probe->name + base.extension().string());
+      const StopSignals::Writing writing;
       write_png(path, false_colour_map(v, r.probe->counts[0], r.probe->counts[1], fo), {{"candela.probe", r.probe->name}});
     }
   }
-  return 0;
+  return signals.exit_code(0);
 }
 
 }  // namespace
@@ -298,12 +308,12 @@ void add_measure_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("measure", "Estimate every probe of a scene: lux and cd/m2 with standard errors");
   cmd->add_option("scene", opt->scene, "Scene file (JSON) with \"probes\"")->required();
   cmd->add_option("--samples", opt->samples, "Samples per probe point (default 16384; with --rel-error a minimum); photon, sppm: passes (default 16, also the minimum with --rel-error)")
-      ->check(CLI::PositiveNumber);
+      ->check(unsigned_in(1, std::uint64_t{1} << 40));
   cmd->add_option("--rel-error", opt->rel_error, "Continue until every standard error is below this fraction of its value")
-      ->check(CLI::Range(1e-9, 1.0));
-  cmd->add_option("--time", opt->time_s, "Stop after this many seconds")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str();
-  cmd->add_option("--threads", opt->threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
+      ->check(number_in(1e-9, 1.0));
+  cmd->add_option("--time", opt->time_s, "Stop after this many seconds")->check(number_in(0.0, 1e9, true));
+  cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str()->check(unsigned_in(0, UINT64_MAX));
+  cmd->add_option("--threads", opt->threads, "Worker threads (default: all cores)")->check(integer_in(1, 4096));
   cmd->add_option("--json", opt->json, "Write the results as JSON");
   cmd->add_option("--csv", opt->csv, "Write the results as CSV (one row per probe or grid point)");
   cmd->add_option("--convergence", opt->convergence,
@@ -313,7 +323,8 @@ void add_measure_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--scale", opt->scale, "False-colour scale")->check(CLI::IsMember({"linear", "log"}))->capture_default_str();
   cmd->callback([opt, &exit_code] {
     try {
-      exit_code = run(*opt);
+      const StopSignals signals;  // from here on SIGINT and SIGTERM stop the measurement and keep its work
+      exit_code = run(*opt, signals);
     } catch (const SceneError& e) {
       std::cerr << "candela measure: " << e.what() << "\n";
       exit_code = 2;

@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdint>
 #include <cmath>
 #include <csignal>
@@ -22,7 +21,12 @@
 #include "imaging/ocio_config.h"
 #include "imaging/png_writer.h"
 #include "app/integrator_options.h"
+#include "app/memory_check.h"
+#include "app/numeric_option.h"
+#include "app/stop_signals.h"
+#include "integrators/photon_tracer.h"
 #include "integrators/renderer.h"
+#include "integrators/sppm_integrator.h"
 #include "integrators/unsampled_light_check.h"
 #include "scenes/scene_error.h"
 #include "scenes/scene_loader.h"
@@ -55,17 +59,45 @@ std::pair<int, int> parse_resolution(const std::string& text) {
   return {w, h};
 }
 
-// The one piece of process-wide state: the flag a SIGINT sets (a signal
-// handler can reach nothing else).
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) { g_interrupted = true; }
+// The memory the render's largest allocations need: the film (and its image) and the integrator's per-pass
+// working set.
+std::vector<MemoryNeed> render_memory(int width, int height, const std::optional<SpectralBinning>& bins,
+                                      const IntegratorSettings& settings, const IntegratorPlan& plan) {
+  const std::uint64_t pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
+  const std::size_t nb = bins ? bins->bin_count() : 0;
+  const std::uint64_t per_pixel = Film::bytes_per_pixel(nb);
+  const std::string size = std::to_string(width) + "x" + std::to_string(height) + " pixels";
+  std::vector<MemoryNeed> needs;
+  needs.push_back({"the film", pixels * per_pixel,
+                   size + " x " + std::to_string(per_pixel) + " B" +
+                       (nb ? ": " + std::to_string(nb) + " spectral bins" : ""),
+                   nb ? "--resolution or --spectral" : "--resolution"});
+  if (plan.kind == IntegratorKind::photon) {
+    const std::uint64_t emitted = (plan.global_map ? settings.photon.global_photons : 0) +
+                                  (plan.caustic_map ? settings.photon.caustic_photons : 0);
+    needs.push_back({"the photon maps", photon_map_bytes(emitted),
+                     std::to_string(emitted) + " photons per pass x 2 x 32 B", "--photons or --caustic-photons"});
+  } else if (plan.kind == IntegratorKind::sppm) {
+    needs.push_back({"the visible points", pixels * SppmIntegrator::image_bytes_per_pixel(),
+                     size + " x " + std::to_string(SppmIntegrator::image_bytes_per_pixel()) + " B", "--resolution"});
+  }
+  return needs;
+}
 
-int run(const RenderOptions& opt) {
+const char* stop_reason(int signal) { return signal == SIGTERM ? " (SIGTERM)" : " (SIGINT)"; }
+
+int run(const RenderOptions& opt, const StopSignals& signals) {
   SceneDescription d = opt.scene.empty() ? parse_scene(kDefaultSceneJson, kDefaultSceneName) : load_scene_file(opt.scene);
   if (!d.camera) throw SceneError(d.file + ": camera: expected a camera to render an image (the scene has none)");
   if (!opt.resolution.empty()) std::tie(d.camera->width, d.camera->height) = parse_resolution(opt.resolution);
   std::optional<SpectralBinning> bins;
-  if (!opt.spectral.empty()) bins = SpectralBinning::parse(opt.spectral);
+  if (!opt.spectral.empty()) {
+    try {
+      bins = SpectralBinning::parse(opt.spectral);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--spectral: ") + e.what());
+    }
+  }
   // Resolve the display pipeline before rendering, so that a bad name fails fast.
   std::optional<DisplayPipeline> display;
   if (!opt.preview.empty()) {
@@ -76,7 +108,13 @@ int run(const RenderOptions& opt) {
   const auto scene = Scene::build(d, opt.light_selection == "uniform" ? LightSelection::uniform : LightSelection::power);
   for (const auto& w : scene->warnings()) std::cerr << "candela render: warning: " << w << "\n";
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, c.width, c.height);
+  const PerspectiveCamera camera = [&] {
+    try {
+      return PerspectiveCamera(c.position, c.look_at, c.up, c.fov_deg, c.width, c.height);
+    } catch (const std::invalid_argument& e) {  // the loader rejects these with the key; this names the file
+      throw SceneError(d.file + ": " + e.what());
+    }
+  }();
   RenderSettingsResolved settings;
   settings.spp = opt.spp.value_or(d.render.spp);
   settings.tracer.max_depth = d.render.max_depth;
@@ -92,10 +130,11 @@ int run(const RenderOptions& opt) {
   std::vector<std::string> image_warnings;
   if (integrator->name() == "path") image_warnings = check_unsampled_light(*scene, {}, {}).image_warnings;
   for (const auto& w : image_warnings) std::cerr << "candela render: warning: " << w << "\n";
+  check_memory(render_memory(c.width, c.height, bins, integrator_settings, plan), available_memory_bytes(), "this render");
   Film film(c.width, c.height, bins);
 
   RenderControl control;
-  control.cancel = &g_interrupted;
+  control.cancel = signals.stop_flag();
   control.time_limit_s = opt.time_s.value_or(0.0);
   const bool tty = isatty(STDERR_FILENO);
   if (tty) {
@@ -105,13 +144,11 @@ int run(const RenderOptions& opt) {
       std::fflush(stderr);
     };
   }
-  g_interrupted = false;
-  auto previous = std::signal(SIGINT, on_interrupt);
   const RenderStats stats = integrator->render(camera, settings, film, control);
-  std::signal(SIGINT, previous);
   if (tty) std::fprintf(stderr, "\n");
   if (stats.stopped_early)
-    std::cerr << "candela render: stopped early; writing the " << stats.paths << " paths computed so far\n";
+    std::cerr << "candela render: stopped early" << (signals.received() ? stop_reason(signals.received()) : " (time limit)")
+              << "; writing the " << stats.paths << " paths computed so far\n";
 
   const XyzImage image = film.to_image();
   // What was traced, not what was asked for: a stopped render has fewer
@@ -145,7 +182,10 @@ int run(const RenderOptions& opt) {
   }
   meta.extra["candela.samplesRequested"] = std::to_string(settings.spp);
   meta.extra["candela.stoppedEarly"] = stats.stopped_early ? "true" : "false";
-  const auto written = write_exr(opt.output, image, meta);
+  const auto written = [&] {
+    const StopSignals::Writing writing;  // a second signal now waits for the file to be complete
+    return write_exr(opt.output, image, meta);
+  }();
   if (written.non_finite_values)
     std::cerr << "candela render: warning: " << written.non_finite_values << " non-finite values written as 0\n";
   // The image's error bar in one figure: the median over pixels with Y > 0
@@ -172,11 +212,14 @@ int run(const RenderOptions& opt) {
             << " M paths/s)\n";
   if (display) {
     const DisplayOutput out = display->render(image);
-    write_png(opt.preview, out.image);
+    {
+      const StopSignals::Writing writing;
+      write_png(opt.preview, out.image);
+    }
     std::cerr << "candela render: wrote " << opt.preview << " (" << opt.display << " / " << opt.view << ", exposure "
               << out.exposure_ev << " EV)\n";
   }
-  return 0;
+  return signals.exit_code(0);
 }
 
 }  // namespace
@@ -187,18 +230,19 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("scene", opt->scene, "Scene file (JSON); default: the built-in Cornell box");
   cmd->add_option("-o,--output", opt->output, "Output EXR (32-bit float: X Y Z, R G B, stderr.Y, spectral S0.*)")
       ->capture_default_str();
-  cmd->add_option("--spp", opt->spp, "Samples per pixel (overrides the scene); photon: passes, each with its own photon maps")->check(CLI::PositiveNumber);
+  cmd->add_option("--spp", opt->spp, "Samples per pixel (overrides the scene); photon: passes, each with its own photon maps")
+      ->check(integer_in(1, 1 << 24));
   cmd->add_option("--time", opt->time_s, "Stop after this many seconds, keeping the samples so far")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", opt->threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", opt->seed, "Random seed (overrides the scene)");
+      ->check(number_in(0.0, 1e9, true));
+  cmd->add_option("--threads", opt->threads, "Worker threads (default: all cores)")->check(integer_in(1, 4096));
+  cmd->add_option("--seed", opt->seed, "Random seed (overrides the scene)")->check(unsigned_in(0, UINT64_MAX));
   cmd->add_option("--resolution", opt->resolution,
                   "Image size WIDTHxHEIGHT, e.g. 640x360 (overrides the scene; the vertical field of view is kept)");
   cmd->add_option("--spectral", opt->spectral, "Spectral layer binning start:end:step in nm, e.g. 380:780:10");
   cmd->add_option("--preview", opt->preview, "Also write a display-referred PNG through OpenColorIO");
   cmd->add_option("--display", opt->display, "OCIO display for the preview")->capture_default_str();
   cmd->add_option("--view", opt->view, "OCIO view for the preview")->capture_default_str();
-  cmd->add_option("--exposure", opt->exposure_ev, "Preview exposure in EV (default: automatic)");
+  cmd->add_option("--exposure", opt->exposure_ev, "Preview exposure in EV (default: automatic)")->check(number_in(-64.0, 64.0));
   cmd->add_option("--light-selection", opt->light_selection,
                   "Next-event light choice: power (proportional to radiant power) or uniform")
       ->check(CLI::IsMember({"power", "uniform"}))
@@ -207,7 +251,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--ocio-config", opt->ocio_config, "OCIO config (default: $OCIO, else Candela's own)");
   cmd->callback([opt, &exit_code] {
     try {
-      exit_code = run(*opt);
+      const StopSignals signals;  // from here on SIGINT and SIGTERM stop the render and keep its work
+      exit_code = run(*opt, signals);
     } catch (const SceneError& e) {
       std::cerr << "candela render: " << e.what() << "\n";
       exit_code = 2;

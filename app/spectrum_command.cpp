@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "app/numeric_option.h"
 #include "app/spectrum_spec.h"
 #include "photometry/photometry.h"
 #include "spectral/cct.h"
@@ -81,7 +82,7 @@ void add_spectrum_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--radiance", opt->radiance,
                   "Radiance in W/(m2 sr): the spectrum integrated over its domain (all wavelengths for a "
                   "blackbody, 360-830 nm for a constant); prints the luminance")
-      ->check(CLI::NonNegativeNumber);
+      ->check(number_in(0.0, 1e15));
   cmd->footer(
       "Efficacy is lumens per radiant watt of the spectrum over its own domain (a blackbody: over all "
       "wavelengths).");

@@ -16,6 +16,12 @@ Film::Film(int width, int height, std::optional<SpectralBinning> bins)
   if (bins_) splat_spectral_.assign(spectral_.size(), 0.0);
 }
 
+std::uint64_t Film::bytes_per_pixel(std::size_t bins) {
+  const std::uint64_t film = sizeof(Pixel) + 3 * sizeof(double) + 2 * bins * sizeof(double);  // sums, splats
+  const std::uint64_t image = (3 + 1 + bins) * sizeof(float);  // to_image(): XYZ, stderr.Y, the spectral layer
+  return film + image;
+}
+
 void Film::add_splat(int x, int y, const SampledSpectrum& radiance, const SampledWavelengths& lambda) {
   const SampledXyzBar bar = sample_xyz_bar(lambda);
   const std::size_t nb = bins_ ? bins_->bin_count() : 0;

@@ -41,6 +41,10 @@ class Film {
   // (added as 0), so that one bad sample neither poisons a pixel nor goes unseen.
   std::uint64_t non_finite_samples() const { return non_finite_; }
 
+  // The memory a film holds per pixel (its sums and splat buffers) plus what the XyzImage made by to_image() holds
+  // per pixel, for spectral_bins bins (0: no spectral layer): the figure the memory check before a render uses.
+  static std::uint64_t bytes_per_pixel(std::size_t spectral_bins);
+
   int width() const { return width_; }
   int height() const { return height_; }
   bool has_spectral() const { return bins_.has_value(); }

@@ -53,6 +53,11 @@ std::vector<Photon> trace_photons(const Scene& scene, PhotonMapKind kind, std::u
                                   const SampledWavelengths& lambda, std::uint64_t seed, std::uint64_t pass,
                                   PhotonTraceStats& stats);
 
+// The memory a map traced by trace_photons from `emitted` photons is expected to need at its peak, for the memory
+// check before a job: one stored photon per emitted photon (a diffuse scene stores about one per bounce, so more; a
+// caustic map far fewer), held twice while the blocks are concatenated: 2 x sizeof(Photon) (32 B) per photon.
+inline std::uint64_t photon_map_bytes(std::uint64_t emitted) { return 2 * emitted * sizeof(Photon); }
+
 // The same photons, handed to consume block by block (block b: the photons
 // stored by emitted photons b * kPhotonBlock up to (b + 1) * kPhotonBlock, in
 // emission order) from the tracing threads, in any order of blocks, instead of

@@ -205,6 +205,11 @@ SampledSpectrum finish(const PassSample& s, const PassPoints& pp) {
 
 }  // namespace
 
+std::size_t SppmIntegrator::image_bytes_per_pixel() {
+  constexpr std::size_t grid = 20 + 2 * sizeof(std::uint32_t);  // a 20 B grid point and about two table slots
+  return sizeof(PassSample) + sizeof(VisiblePoint) + sizeof(glm::vec3) + sizeof(float) + grid;
+}
+
 SppmIntegrator::SppmIntegrator(const Scene& scene, SppmSettings settings) : scene_(scene), settings_(settings) {
   probe_radius_ = settings_.initial_radius_m > 0.0f ? settings_.initial_radius_m : 0.02f * scene.bounding_radius();
 }

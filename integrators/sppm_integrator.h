@@ -51,6 +51,10 @@ class SppmIntegrator final : public Integrator {
                      const RenderControl& control) const override;
   ProbeRun measure(const std::vector<ProbeDescription>& probes, const ProbeRunSettings& settings) const override;
 
+  // The memory an image pass holds per pixel (its sample, its visible point slot and the grid's share of about
+  // 28 B), for the memory check before a render; the photons of a pass are splatted block by block, not stored.
+  static std::size_t image_bytes_per_pixel();
+
   float probe_initial_radius() const { return probe_radius_; }
   // The latest render's pass working set (for benchmarks).
   SppmPassMemory last_pass_memory() const {
