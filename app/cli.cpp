@@ -16,7 +16,7 @@ const char* const kExitCodesHelp =
     "Exit codes: 0 done; 1 runtime failure (e.g. a file cannot be written); 2 bad input (a scene, a photometric "
     "file, an option out of range, or a job needing more memory than the machine has); 130 or 143: stopped by "
     "SIGINT (Ctrl-C) or SIGTERM after writing what was computed (flagged stoppedEarly). A second signal exits at "
-    "once with 130 or 143 and writes nothing.";
+    "once with 128 + its number and writes nothing more (a file being written is first completed).";
 
 }  // namespace
 
@@ -30,6 +30,8 @@ int run_cli(int argc, const char* const* argv) {
   add_render_command(app, exit_code);
   add_info_command(app, exit_code);
   add_measure_command(app, exit_code);
+  for (CLI::App* sub : app.get_subcommands({}))
+    sub->footer(sub->get_footer().empty() ? std::string(kExitCodesHelp) : sub->get_footer() + "\n\n" + kExitCodesHelp);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

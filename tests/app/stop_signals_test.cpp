@@ -199,5 +199,16 @@ TEST(StopSignals, ASecondSignalExitsAtOnceWithoutAFile) {
   }
 }
 
+TEST(StopSignals, HelpStatesTheExitCodes) {
+  for (const char* command : {"--help", "render --help", "measure --help"}) {
+    SCOPED_TRACE(command);
+    const auto r = test::run_candela(command);
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.out.find("Exit codes: 0 done; 1 runtime failure"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("2 bad input"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("130 or 143: stopped by SIGINT (Ctrl-C) or SIGTERM"), std::string::npos) << r.out;
+  }
+}
+
 }  // namespace
 }  // namespace candela
