@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/stop_signals.h"
 #include "imaging/exr_reader.h"
 #include "support/run_command.h"
 
@@ -197,6 +199,61 @@ TEST(StopSignals, ASecondSignalExitsAtOnceWithoutAFile) {
     EXPECT_TRUE(code == 130 || code == 143) << code << "\n" << child.err();
     EXPECT_TRUE(outputs(dir).empty()) << outputs(dir).front();
   }
+}
+
+// In-process: the first signal only sets the flag; the exit code follows it.
+TEST(StopSignals, TheFirstSignalSetsTheFlagAndTheExitCode) {
+  {
+    const StopSignals signals;
+    EXPECT_FALSE(signals.stop_flag()->load());
+    EXPECT_EQ(signals.received(), 0);
+    EXPECT_EQ(signals.exit_code(0), 0);
+    raise(SIGTERM);
+    EXPECT_TRUE(signals.stop_flag()->load());
+    EXPECT_EQ(signals.received(), SIGTERM);
+    EXPECT_EQ(signals.exit_code(0), 143);
+  }
+  const StopSignals again;  // a new one starts clear
+  EXPECT_FALSE(again.stop_flag()->load());
+  raise(SIGINT);
+  EXPECT_EQ(again.exit_code(0), 130);
+}
+
+// A second signal exits at once, before the next statement.
+TEST(StopSignalsDeathTest, ASecondSignalExitsAtOnce) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const fs::path marker = scratch("second") / "reached";
+  EXPECT_EXIT(
+      {
+        const StopSignals signals;
+        raise(SIGINT);
+        raise(SIGTERM);
+        std::ofstream(marker) << "reached";
+        std::exit(0);
+      },
+      testing::ExitedWithCode(143), "");
+  EXPECT_FALSE(fs::exists(marker));
+}
+
+// A second signal during a write waits for the file to be complete, then exits.
+TEST(StopSignalsDeathTest, ASecondSignalWaitsForTheFileBeingWritten) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const fs::path dir = scratch("second_while_writing");
+  EXPECT_EXIT(
+      {
+        const StopSignals signals;
+        raise(SIGTERM);
+        {
+          const StopSignals::Writing writing;
+          raise(SIGINT);
+          std::ofstream(dir / "complete.txt") << "all of it";
+        }
+        std::ofstream(dir / "after.txt") << "never";
+        std::exit(0);
+      },
+      testing::ExitedWithCode(130), "a second signal arrived while writing");
+  EXPECT_EQ(read(dir / "complete.txt"), "all of it");
+  EXPECT_FALSE(fs::exists(dir / "after.txt"));
 }
 
 TEST(StopSignals, HelpStatesTheExitCodes) {
