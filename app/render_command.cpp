@@ -50,13 +50,29 @@ struct RenderOptions {
 
 // "640x360" -> {640, 360}; throws std::invalid_argument naming the option.
 std::pair<int, int> parse_resolution(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, rest = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') || w <= 0 || h <= 0 ||
-      w > 65536 || h > 65536)
+  // Digits only (at most 5 each, so no overflow), then the range.
+  const auto whole = [](const std::string& digits) {
+    if (digits.empty() || digits.size() > 5 || digits.find_first_not_of("0123456789") != std::string::npos) return 0;
+    return std::stoi(digits);
+  };
+  const auto at = text.find_first_of("xX");
+  const int w = at == std::string::npos ? 0 : whole(text.substr(0, at));
+  const int h = at == std::string::npos ? 0 : whole(text.substr(at + 1));
+  if (w < 1 || h < 1 || w > 65536 || h > 65536)
     throw std::invalid_argument("--resolution: expected WIDTHxHEIGHT with whole numbers in 1..65536, got '" + text +
                                 "'");
   return {w, h};
+}
+
+// The memory the film and the image made from it need.
+MemoryNeed film_memory(int width, int height, const std::optional<SpectralBinning>& bins) {
+  const std::uint64_t pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
+  const std::size_t nb = bins ? bins->bin_count() : 0;
+  const std::uint64_t per_pixel = Film::bytes_per_pixel(nb);
+  return {"the film", pixels * per_pixel,
+          std::to_string(width) + "x" + std::to_string(height) + " pixels x " + std::to_string(per_pixel) + " B" +
+              (nb ? ": " + std::to_string(nb) + " spectral bins" : ""),
+          nb ? "--resolution or --spectral" : "--resolution"};
 }
 
 // The memory the render's largest allocations need: the film (and its image) and the integrator's per-pass
@@ -64,14 +80,8 @@ std::pair<int, int> parse_resolution(const std::string& text) {
 std::vector<MemoryNeed> render_memory(int width, int height, const std::optional<SpectralBinning>& bins,
                                       const IntegratorSettings& settings, const IntegratorPlan& plan) {
   const std::uint64_t pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
-  const std::size_t nb = bins ? bins->bin_count() : 0;
-  const std::uint64_t per_pixel = Film::bytes_per_pixel(nb);
   const std::string size = std::to_string(width) + "x" + std::to_string(height) + " pixels";
-  std::vector<MemoryNeed> needs;
-  needs.push_back({"the film", pixels * per_pixel,
-                   size + " x " + std::to_string(per_pixel) + " B" +
-                       (nb ? ": " + std::to_string(nb) + " spectral bins" : ""),
-                   nb ? "--resolution or --spectral" : "--resolution"});
+  std::vector<MemoryNeed> needs{film_memory(width, height, bins)};
   if (plan.kind == IntegratorKind::photon) {
     const std::uint64_t emitted = (plan.global_map ? settings.photon.global_photons : 0) +
                                   (plan.caustic_map ? settings.photon.caustic_photons : 0);
@@ -99,6 +109,8 @@ int run(const RenderOptions& opt, const StopSignals& signals) {
     }
   }
   // Resolve the display pipeline before rendering, so that a bad name fails fast.
+  // The film alone, before the scene is built (which may take a while); with the integrator's needs below.
+  check_memory({film_memory(d.camera->width, d.camera->height, bins)}, available_memory_bytes(), "this render");
   std::optional<DisplayPipeline> display;
   if (!opt.preview.empty()) {
     const auto config = resolve_ocio_config(opt.ocio_config);

@@ -177,7 +177,7 @@ TEST(IntegratorCli, UnknownIntegratorExitsTwoWithOneLine) {
   fs::remove(exr);
   const auto bogus = test::run_candela("render " + cornell + " --integrator bogus --resolution 4x4 -o " + exr.string(), true);
   EXPECT_EQ(bogus.exit_code, 2) << bogus.out;
-  // One line naming the option and the value; CLI11 adds its standard "Run with --help" hint below it.
+  // One line naming the option and the value.
   const std::string first = bogus.out.substr(0, bogus.out.find('\n'));
   EXPECT_NE(first.find("--integrator"), std::string::npos) << bogus.out;
   EXPECT_NE(first.find("bogus"), std::string::npos) << bogus.out;

@@ -34,7 +34,7 @@ TEST(MemoryLimit, AHugeFilmFailsBeforeTheRender) {
   EXPECT_FALSE(fs::exists(exr));
 }
 
-TEST(MemoryLimit, SppmVisiblePointsAndPhotonMapsAreCounted) {
+TEST(MemoryLimit, SppmFilmAndPhotonMapsAreCounted) {
   const auto available = available_memory_bytes();
   ASSERT_TRUE(available.has_value());
   const fs::path exr = fs::path(testing::TempDir()) / "candela_memory_sppm.exr";
@@ -42,8 +42,8 @@ TEST(MemoryLimit, SppmVisiblePointsAndPhotonMapsAreCounted) {
   const auto sppm = test::run_candela(
       "render " + kCornell + " --integrator sppm --resolution 65536x65536 --spp 1 -o " + exr.string(), true);
   EXPECT_EQ(sppm.exit_code, 2) << sppm.out;
+  // The film alone is checked first, before the scene is built.
   EXPECT_NE(sppm.out.find("the film 320.0 GiB (65536x65536 pixels x 80 B)"), std::string::npos) << sppm.out;
-  EXPECT_NE(sppm.out.find(" and the visible points "), std::string::npos) << sppm.out;
   EXPECT_FALSE(fs::exists(exr));
 
   // 2^33 photons a pass, 2 x 32 B each: 512 GiB.
