@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "app/numeric_option.h"
+#include "integrators/photon_tracer.h"
 
 namespace candela {
 
@@ -54,6 +55,14 @@ IntegratorSettings resolve_integrator_settings(const IntegratorOptions& o, const
   if (o.initial_radius) s.sppm.initial_radius_m = s.sppm.initial_radius_pixels = static_cast<float>(*o.initial_radius);
   if (o.sppm_photons) s.sppm.photons = *o.sppm_photons;
   return s;
+}
+
+MemoryNeed photon_maps_memory(const IntegratorSettings& settings, const IntegratorPlan& plan) {
+  if (plan.kind != IntegratorKind::photon) return {"the photon maps", 0, "", ""};
+  const std::uint64_t emitted = (plan.global_map ? settings.photon.global_photons : 0) +
+                                (plan.caustic_map ? settings.photon.caustic_photons : 0);
+  return {"the photon maps", photon_map_bytes(emitted), std::to_string(emitted) + " photons per pass x 2 x 32 B",
+          "--photons or --caustic-photons"};
 }
 
 nlohmann::ordered_json integrator_json(const Integrator& integrator, const IntegratorPlan& plan) {

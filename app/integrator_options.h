@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "app/memory_check.h"
 #include "integrators/integrator_plan.h"
 #include "scenes/scene_description.h"
 
@@ -28,6 +29,9 @@ void add_integrator_options(CLI::App& command, IntegratorOptions& options);
 // path tracer's settings as the command already resolved them (max depth, roulette).
 IntegratorSettings resolve_integrator_settings(const IntegratorOptions& options, const SceneDescription& scene,
                                                const PathTracerSettings& path);
+// The photon maps a pass of the photon integrator holds (2 x 32 B per emitted photon, photon_map_bytes), or no
+// bytes for the other integrators: for the memory check of render and measure.
+MemoryNeed photon_maps_memory(const IntegratorSettings& settings, const IntegratorPlan& plan);
 // {"name", "summary", "reason", "error_meaning", "parameters": {...}} for run records.
 nlohmann::ordered_json integrator_json(const Integrator& integrator, const IntegratorPlan& plan);
 

@@ -23,7 +23,6 @@
 #include "app/memory_check.h"
 #include "app/numeric_option.h"
 #include "app/stop_signals.h"
-#include "integrators/photon_tracer.h"
 #include "integrators/probe_runner.h"
 #include "integrators/unsampled_light_check.h"
 #include "scenes/scene_error.h"
@@ -207,13 +206,7 @@ int run(const MeasureOptions& opt, const StopSignals& signals) {
   const IntegratorSettings integrator_settings = resolve_integrator_settings(opt.integrator, d, s.tracer);
   const IntegratorPlan plan = plan_integrator(*scene, integrator_settings);
   const auto integrator = make_integrator(*scene, integrator_settings, plan);
-  if (plan.kind == IntegratorKind::photon) {
-    const std::uint64_t emitted = (plan.global_map ? integrator_settings.photon.global_photons : 0) +
-                                  (plan.caustic_map ? integrator_settings.photon.caustic_photons : 0);
-    check_memory({{"the photon maps", photon_map_bytes(emitted), std::to_string(emitted) + " photons per pass x 2 x 32 B",
-                   "--photons or --caustic-photons"}},
-                 available_memory_bytes(), "this measurement");
-  }
+  check_memory({photon_maps_memory(integrator_settings, plan)}, available_memory_bytes(), "this measurement");
   const bool passes = integrator->name() != "path";
   // A pass-based integrator counts passes: 16 by default, and at least 16 with a relative-error target (a standard
   // error from fewer passes is itself too uncertain to stop on: the photon integrator's slab case stopped after 4
@@ -278,7 +271,6 @@ int run(const MeasureOptions& opt, const StopSignals& signals) {
   if (!opt.json.empty()) write_text_atomically(opt.json, out.dump(2) + "\n");
   if (!opt.csv.empty()) write_text_atomically(opt.csv, csv_of(out["probes"]));
   if (!opt.convergence.empty()) write_text_atomically(opt.convergence, convergence.str());
-  std::cout.flush();
   if (!opt.false_colour.empty()) {
     const std::filesystem::path base(opt.false_colour);
     int grids = 0;

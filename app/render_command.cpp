@@ -24,7 +24,6 @@
 #include "app/memory_check.h"
 #include "app/numeric_option.h"
 #include "app/stop_signals.h"
-#include "integrators/photon_tracer.h"
 #include "integrators/renderer.h"
 #include "integrators/sppm_integrator.h"
 #include "integrators/unsampled_light_check.h"
@@ -82,15 +81,10 @@ std::vector<MemoryNeed> render_memory(int width, int height, const std::optional
   const std::uint64_t pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
   const std::string size = std::to_string(width) + "x" + std::to_string(height) + " pixels";
   std::vector<MemoryNeed> needs{film_memory(width, height, bins)};
-  if (plan.kind == IntegratorKind::photon) {
-    const std::uint64_t emitted = (plan.global_map ? settings.photon.global_photons : 0) +
-                                  (plan.caustic_map ? settings.photon.caustic_photons : 0);
-    needs.push_back({"the photon maps", photon_map_bytes(emitted),
-                     std::to_string(emitted) + " photons per pass x 2 x 32 B", "--photons or --caustic-photons"});
-  } else if (plan.kind == IntegratorKind::sppm) {
+  needs.push_back(photon_maps_memory(settings, plan));
+  if (plan.kind == IntegratorKind::sppm)
     needs.push_back({"the visible points", pixels * SppmIntegrator::image_bytes_per_pixel(),
                      size + " x " + std::to_string(SppmIntegrator::image_bytes_per_pixel()) + " B", "--resolution"});
-  }
   return needs;
 }
 
