@@ -4,6 +4,9 @@
 #include <cstdint>
 #include <cstdlib>
 
+#include "app/numeric_option.h"
+#include "integrators/photon_tracer.h"
+
 namespace candela {
 
 void add_integrator_options(CLI::App& command, IntegratorOptions& o) {
@@ -13,23 +16,23 @@ void add_integrator_options(CLI::App& command, IntegratorOptions& o) {
                      "else auto")
       ->check(CLI::IsMember({"auto", "path", "photon", "sppm"}));
   command.add_option("--photons", o.photons, "photon: photons emitted per pass for the global map (default 50000)")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 32));
+      ->check(unsigned_in(1, std::uint64_t{1} << 32));
   command.add_option("--caustic-photons", o.caustic_photons,
                      "photon: photons emitted per pass for the caustic map (default 200000)")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 32));
-  command.add_option("--k", o.k, "photon: nearest photons per radiance estimate (default 50)")->check(CLI::Range(2, 100000));
+      ->check(unsigned_in(1, std::uint64_t{1} << 32));
+  command.add_option("--k", o.k, "photon: nearest photons per radiance estimate (default 50)")->check(integer_in(2, 100000));
   command.add_option("--gather-rays", o.gather_rays, "photon: final-gather rays per camera or probe sample (default 4)")
-      ->check(CLI::Range(0, 4096));
+      ->check(integer_in(0, 4096));
   command.add_option("--kernel", o.kernel, "photon: density kernel, epanechnikov (default) or cone")
       ->check(CLI::IsMember({"epanechnikov", "cone"}));
   command.add_option("--alpha", o.alpha, "sppm: radius reduction per pass, r^2 *= (i + alpha) / (i + 1) (default 2/3)")
-      ->check(CLI::Range(0.01, 0.99));
+      ->check(number_in(0.01, 0.99));
   command.add_option("--initial-radius", o.initial_radius,
                      "sppm: the first pass's radius, metres (probes; default 2 % of the scene's bounding radius), or "
                      "pixel footprints (images; default 2)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_in(0.0, 1e6, true));
   command.add_option("--sppm-photons", o.sppm_photons, "sppm: photons per pass (default: the image's pixels; probes 100000)")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 32));
+      ->check(unsigned_in(1, std::uint64_t{1} << 32));
   command.add_flag("--shadow-photons", o.shadow_photons,
                    "photon: skip shadow rays where the lecture's shadow photons agree (an approximation)");
 }
@@ -52,6 +55,14 @@ IntegratorSettings resolve_integrator_settings(const IntegratorOptions& o, const
   if (o.initial_radius) s.sppm.initial_radius_m = s.sppm.initial_radius_pixels = static_cast<float>(*o.initial_radius);
   if (o.sppm_photons) s.sppm.photons = *o.sppm_photons;
   return s;
+}
+
+MemoryNeed photon_maps_memory(const IntegratorSettings& settings, const IntegratorPlan& plan) {
+  if (plan.kind != IntegratorKind::photon) return {"the photon maps", 0, "", ""};
+  const std::uint64_t emitted = (plan.global_map ? settings.photon.global_photons : 0) +
+                                (plan.caustic_map ? settings.photon.caustic_photons : 0);
+  return {"the photon maps", photon_map_bytes(emitted), std::to_string(emitted) + " photons per pass x 2 x 32 B",
+          "--photons or --caustic-photons"};
 }
 
 nlohmann::ordered_json integrator_json(const Integrator& integrator, const IntegratorPlan& plan) {
