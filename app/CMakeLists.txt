@@ -9,3 +9,5 @@ candela_library(candela_cli
 add_executable(candela main.cpp)
 set_target_properties(candela PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(candela PRIVATE candela_cli candela_warnings)
+# Where `candela converge --plot` finds scripts/plot-convergence (CANDELA_PLOT_SCRIPT overrides it).
+target_compile_definitions(candela_cli PRIVATE CANDELA_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

@@ -75,6 +75,18 @@ nlohmann::ordered_json probe_json(const ProbeResult& r) {
     o["ci95"] = {s.mean() - std::max(b, 0.0) - 1.959964 * total, s.mean() - std::min(b, 0.0) + 1.959964 * total};
     return o;
   };
+  // The deviation from the probe's reference in standard errors: (value - reference) / std_error, null when the
+  // error bar is unknown (a point with fewer than 2 samples) or 0 (a value with no spread at all).
+  const auto deviation = [&p](const nlohmann::ordered_json& o) {
+    if (o["std_error"].is_null() || !(o["std_error"].get<double>() > 0.0)) return nlohmann::ordered_json(nullptr);
+    return nlohmann::ordered_json((o["value"].get<double>() - *p.reference) / o["std_error"].get<double>());
+  };
+  const auto add_reference = [&](nlohmann::ordered_json& o) {
+    if (!p.reference) return;
+    o["reference"] = *p.reference;
+    o["reference_source"] = p.reference_source;
+    o["deviation_sigma"] = deviation(o);
+  };
   std::uint64_t samples = 0;
   for (const auto& pt : r.points) samples += pt.photopic.count();
   if (p.kind == ProbeDescription::Kind::illuminance_grid) {
@@ -86,6 +98,7 @@ nlohmann::ordered_json probe_json(const ProbeResult& r) {
       nlohmann::ordered_json q = stats_of(pt);
       q["position"] = {pt.position.x, pt.position.y, pt.position.z};
       if (p.scotopic) q["scotopic_value"] = pt.scotopic.mean(), q["scotopic_std_error"] = pt.scotopic.standard_error();
+      add_reference(q);
       points.push_back(q);
       lo = std::min(lo, pt.photopic.mean()), hi = std::max(hi, pt.photopic.mean());
       sum += pt.photopic.mean();
@@ -105,6 +118,7 @@ nlohmann::ordered_json probe_json(const ProbeResult& r) {
     }
     j["min"] = lo, j["mean"] = mean, j["max"] = hi;
     j["uniformity_u0"] = mean > 0 ? lo / mean : 0.0;
+    add_reference(j);  // the grid's mean against the (common) reference
     j["points"] = points;
   } else {
     j["type"] = lum ? "luminance" : "illuminance";
@@ -112,6 +126,7 @@ nlohmann::ordered_json probe_json(const ProbeResult& r) {
     j.update(s);
     if (p.scotopic)
       j["scotopic_value"] = r.points[0].scotopic.mean(), j["scotopic_std_error"] = r.points[0].scotopic.standard_error();
+    add_reference(j);
   }
   std::uint64_t non_finite = 0;
   for (const auto& pt : r.points) non_finite += pt.non_finite;
@@ -150,6 +165,15 @@ void print_table(const nlohmann::ordered_json& probes) {
       std::cout << "  bias estimate " << std::setprecision(3) << p["bias_estimate"].get<double>() << " +- "
                 << p["bias_std_error"].get<double>() << ", 95 % interval [" << std::setprecision(6)
                 << p["ci95"][0].get<double>() << ", " << p["ci95"][1].get<double>() << "] (noise and bias)\n";
+    if (p.contains("reference")) {
+      std::cout << "  reference " << std::setprecision(6) << p["reference"].get<double>() << " "
+                << p["unit"].get<std::string>();
+      if (!p["reference_source"].get<std::string>().empty())
+        std::cout << " (" << p["reference_source"].get<std::string>() << ")";
+      const auto& dev = p["deviation_sigma"];
+      std::cout << ": deviation " << (dev.is_null() || dev.get<double>() < 0 ? "" : "+") << number_or(dev, "unknown", 3)
+                << (dev.is_null() ? " (error bar unknown)" : " sigma") << "\n";
+    }
     if (p.contains("min"))
       std::cout << "  grid " << p["counts"][0] << "x" << p["counts"][1] << ": min " << std::setprecision(6)
                 << p["min"].get<double>() << ", mean " << p["mean"].get<double>() << ", max " << p["max"].get<double>()

@@ -155,6 +155,11 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
       progress.eta_s = progress.samples_done ? progress.elapsed_s * remaining / static_cast<double>(progress.samples_done) : 0.0;
       for (std::size_t i = 0; i < probes.size(); ++i) run.probes[i].time_s = probe_time[i];
       settings.on_round(progress, run);
+      // The callback may have asked to stop (a caller with its own time budget): no further round.
+      if (stop_now()) {
+        run.stopped_early = true;
+        break;
+      }
     }
   }
   for (std::size_t i = 0; i < probes.size(); ++i) run.probes[i].time_s = probe_time[i];

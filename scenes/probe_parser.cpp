@@ -45,6 +45,9 @@ ProbeDescription parse_probe(JsonObject o) {
   } else {
     o.fail("type", "a probe type (illuminance, luminance, illuminance_grid)");
   }
+  p.reference = o.optional_number("reference", NumberRange::non_negative());
+  p.reference_source = o.string_or("reference_source", "");
+  if (!p.reference && !p.reference_source.empty()) o.fail("reference", "a reference value to go with reference_source");
   o.finish();
   return p;
 }
