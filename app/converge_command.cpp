@@ -301,6 +301,12 @@ int run(const ConvergeOptions& opt) {
                                   std::to_string(ref->height) + ", expected the camera's " +
                                   std::to_string(d.camera->width) + "x" + std::to_string(d.camera->height) +
                                   " (render it from the same scene, or pass --resolution WxH)");
+    double noise = 0.0, square = 0.0;
+    for (std::size_t i = 0; i < ref->y.size(); ++i) noise += ref->y_variance[i], square += ref->y[i] * ref->y[i];
+    if (square > 0.0)
+      std::cerr << "candela converge: the reference's own noise: relMSE " << std::setprecision(3) << noise / square
+                << " (a relative RMS error of " << 100.0 * std::sqrt(noise / square)
+                << " %), subtracted from every image row; figures well below it rest on that correction\n";
   } else {
     if (!opt.resolution.empty()) throw std::invalid_argument("--resolution: only with --reference (an image comparison)");
     if (d.probes.empty())
@@ -349,7 +355,7 @@ int run(const ConvergeOptions& opt) {
     }
     std::cerr << "candela converge: wrote " << opt.plot << "\n";
   }
-  return g_interrupted ? 130 : 0;
+  return 0;  // as measure and render: an interrupted run still wrote what it computed
 }
 
 }  // namespace
