@@ -263,6 +263,10 @@ SceneDescription parse_scene(const std::string& text, const std::string& file) {
     }
     throw SceneError(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": JSON syntax error: " +
                      std::string(e.what()).substr(std::string(e.what()).find(':') + 2));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond a double's range (e.g. 1e999): the parser stops there, before any key is known.
+    throw SceneError(file + ": expected numbers within a double's range: " +
+                     std::string(e.what()).substr(std::string(e.what()).find(']') + 2));
   }
   SceneDescription scene;
   scene.file = file;

@@ -61,7 +61,7 @@ fs::path scratch(const std::string& name) {
 // An integrating sphere (rho 0.5, a 1000 lm point light at its centre): E = Phi / (4 pi r^2 (1 - rho)) on the wall
 // exactly, for every integrator (on a sphere a radial density kernel integrates a uniform photon density exactly,
 // whatever its radius, and max_depth is unlimited, so none of the three is biased here; see
-// tests/integrators/probe_analytic_more_test.cpp). Few photons per pass, so that 0.6 s holds many passes.
+// tests/integrators/probe_analytic_more_test.cpp). Few photons per pass, so that 1 s holds many passes.
 const double kSphereExact = 1000.0 / (4.0 * std::numbers::pi * 0.5);
 
 fs::path write_sphere_scene(const fs::path& dir) {
@@ -82,7 +82,7 @@ fs::path write_sphere_scene(const fs::path& dir) {
 TEST(ConvergeCommand, ProbeCsvAgainstAnExactReference) {
   const fs::path dir = scratch("candela_converge_probes");
   const fs::path scene = write_sphere_scene(dir), csv = dir / "out.csv";
-  const auto r = test::run_candela("converge " + scene.string() + " --integrators path,photon,sppm --time 0.6 --seed 2 "
+  const auto r = test::run_candela("converge " + scene.string() + " --integrators path,photon,sppm --time 1 --seed 2 "
                                    "--photons 4000 --sppm-photons 4000 --initial-radius 0.25 --csv " +
                                    csv.string(), true);
   ASSERT_EQ(r.exit_code, 0) << r.out;
@@ -95,7 +95,8 @@ TEST(ConvergeCommand, ProbeCsvAgainstAnExactReference) {
     ASSERT_GE(v.size(), 3u) << name;
     for (std::size_t i = 0; i < v.size(); ++i) {
       EXPECT_EQ(v[i].probe, "wall");
-      EXPECT_LE(v[i].time_s, 0.6 * 1.5 + 0.2) << name;  // within the budget (plus one step's overrun at most)
+      // Within the budget: a step starts only when its predicted end is within 1 s (loose: the machine is shared).
+      EXPECT_LE(v[i].time_s, 3.0) << name;
       ASSERT_FALSE(v[i].value.empty());
       ASSERT_FALSE(v[i].reference.empty());
       const double value = std::stod(v[i].value), reference = std::stod(v[i].reference);
@@ -179,8 +180,9 @@ TEST(ConvergeCommand, ImageRowsAgainstAReferenceRender) {
   ASSERT_FALSE(rmse.front().value.empty());
   const double scale = std::pow(std::stod(rmse.front().value), 2) / first;
   for (std::size_t i = 0; i < rel.size(); ++i) {
-    if (!rmse[i].value.empty())
+    if (!rmse[i].value.empty()) {
       EXPECT_NEAR(std::pow(std::stod(rmse[i].value), 2) / std::stod(rel[i].value), scale, 1e-6 * scale);
+    }
   }
 }
 

@@ -43,7 +43,7 @@ TEST(MeasureReference, AnalyticSceneDeviationWithinFourSigma) {
 TEST(MeasureReference, BadReferenceIsExitTwoNamingTheKey) {
   const fs::path dir = fs::path(testing::TempDir()) / "candela_measure_bad_reference";
   fs::create_directories(dir);
-  for (const std::string value : {"-1", "NaN", "\"51\""}) {
+  for (const std::string value : {"-1", "NaN", "1e999", "\"51\""}) {
     const fs::path scene = dir / "scene.json";
     std::ofstream(scene) << R"({"lights": [{"type": "point", "position": [0, 1, 0], "spectrum": "D65", "intensity": 1}],
       "probes": [{"name": "p", "type": "illuminance", "position": [0, 0, 0], "normal": [0, 1, 0], "reference": )"
@@ -51,8 +51,9 @@ TEST(MeasureReference, BadReferenceIsExitTwoNamingTheKey) {
     const auto r = test::run_candela("measure " + scene.string() + " --samples 64", true);
     EXPECT_EQ(r.exit_code, 2) << value << ": " << r.out;
     EXPECT_NE(r.out.find(scene.string()), std::string::npos) << value << ": " << r.out;
-    // NaN is not JSON at all: the parser's message names the line; the others name the key.
-    if (value != "NaN") {
+    // NaN is not JSON at all (the parser's message names the line) and 1e999 stops the parser before any key is
+    // known; the others name the key.
+    if (value != "NaN" && value != "1e999") {
       EXPECT_NE(r.out.find("probes[0].reference: expected"), std::string::npos) << value << ": " << r.out;
     }
   }

@@ -40,8 +40,8 @@ TEST(ProbeReference, ValueAndSourceAreRead) {
 }
 
 TEST(ProbeReference, BadValuesNameTheFileAndKey) {
-  for (const char* keys : {R"(, "reference": -1)", R"(, "reference": "51.5")", R"(, "reference": 1e999)",
-                           R"(, "reference": null)", R"(, "reference": [1])"}) {
+  for (const char* keys : {R"(, "reference": -1)", R"(, "reference": "51.5")", R"(, "reference": null)",
+                           R"(, "reference": [1])"}) {
     const std::string e = error_of(keys);
     EXPECT_NE(e.find("refs.json: probes[0].reference: expected"), std::string::npos) << keys << " -> " << e;
   }
@@ -49,6 +49,10 @@ TEST(ProbeReference, BadValuesNameTheFileAndKey) {
             std::string::npos);
   EXPECT_NE(error_of(R"(, "reference": 1, "reference_source": 3)").find("probes[0].reference_source: expected a string"),
             std::string::npos);
+  // A number beyond a double's range stops the JSON parser itself, before any key is known: the file is named.
+  EXPECT_NE(error_of(R"(, "reference": 1e999)").find("refs.json: expected numbers within a double's range"),
+            std::string::npos)
+      << error_of(R"(, "reference": 1e999)");
   // Unknown keys stay errors.
   EXPECT_NE(error_of(R"(, "refrence": 1)").find("refrence"), std::string::npos);
 }
