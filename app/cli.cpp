@@ -5,6 +5,7 @@
 
 #include "app/info_command.h"
 #include "app/measure_command.h"
+#include "app/merge_command.h"
 #include "app/render_command.h"
 #include "app/spectrum_command.h"
 #include "candela/version.h"
@@ -20,6 +21,7 @@ int run_cli(int argc, const char* const* argv) {
   add_render_command(app, exit_code);
   add_info_command(app, exit_code);
   add_measure_command(app, exit_code);
+  add_merge_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

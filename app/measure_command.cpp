@@ -21,6 +21,8 @@
 #include "imaging/false_colour.h"
 #include "imaging/png_writer.h"
 #include "app/integrator_options.h"
+#include "app/measure_part.h"
+#include "app/probe_json.h"
 #include "integrators/probe_runner.h"
 #include "integrators/unsampled_light_check.h"
 #include "scenes/scene_error.h"
@@ -36,6 +38,7 @@ struct MeasureOptions {
   std::uint64_t seed = 0;
   int threads = 0;
   std::string json, csv, false_colour, scale = "linear", convergence;
+  std::string part;  // "k/N": a share of a split run (part_option.h)
   IntegratorOptions integrator;
 };
 
@@ -189,6 +192,13 @@ std::string csv_of(const nlohmann::ordered_json& probes) {
 }
 
 int run(const MeasureOptions& opt) {
+  const std::optional<PartSpec> part = opt.part.empty() ? std::nullopt : std::optional<PartSpec>(parse_part(opt.part));
+  if (part && opt.rel_error)
+    throw std::invalid_argument("--part: cannot split a run with --rel-error (its stopping rule depends on every "
+                                "sample, so parts would not add up to one run); give --samples instead");
+  if (part && opt.json.empty())
+    throw std::invalid_argument("--part: expected --json FILE too (the part's moments, which `candela merge` reads, "
+                                "are written there)");
   const SceneDescription d = load_scene_file(opt.scene);
   if (d.probes.empty()) throw SceneError(d.file + ": probes: expected at least one probe to measure");
   const auto scene = Scene::build(d);
@@ -215,6 +225,16 @@ int run(const MeasureOptions& opt) {
     if (opt.rel_error && !opt.time_s && !opt.samples) s.max_samples = 4096;
   }
   std::cerr << "candela measure: integrator " << integrator->name() << " (" << plan.reason << ")\n";
+  // A part of a split run takes its share of the samples (passes) of every probe point (part_option.h).
+  const std::uint64_t total_samples = s.samples;
+  SampleRange part_range{0, total_samples};
+  if (part) {
+    part_range = part_samples(*part, total_samples, passes ? "pass" : "sample per probe point");
+    s.first_sample = part_range.begin;
+    s.samples = part_range.count();
+    std::cerr << "candela measure: part " << part->text() << ": " << (passes ? "passes " : "samples ")
+              << part_range.begin << " to " << part_range.end << " of " << total_samples << "\n";
+  }
   // Error against run time: one CSV row per probe point and round; and a
   // progress line with ETA on a terminal.
   std::ostringstream convergence;
@@ -261,6 +281,9 @@ int run(const MeasureOptions& opt) {
                 {"candela_version", kVersion},
                 {"scene", d.file}};
   if (opt.rel_error) out["run"]["rel_error_target"] = *opt.rel_error;
+  if (part)
+    add_measure_part_record(out, run, *part, part_range, total_samples, scene_content_hash(opt.scene, ""),
+                            measure_part_settings(out["run"]["integrator"], s, total_samples));
   print_table(out["probes"]);
   for (const auto& p : out["probes"])
     for (const auto& w : p["warnings"])
@@ -293,6 +316,8 @@ int run(const MeasureOptions& opt) {
 
 }  // namespace
 
+nlohmann::ordered_json probe_result_json(const ProbeResult& result) { return probe_json(result); }
+
 void add_measure_command(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<MeasureOptions>();
   CLI::App* cmd = app.add_subcommand("measure", "Estimate every probe of a scene: lux and cd/m2 with standard errors");
@@ -309,6 +334,9 @@ void add_measure_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--convergence", opt->convergence,
                   "Write error against run time as CSV: every probe point's estimate and standard error after each round");
   add_integrator_options(*cmd, opt->integrator);
+  cmd->add_option("--part", opt->part,
+                  "Measure part k/N (k 0-based) of a run split into N: its share of the samples (passes), with the "
+                  "moments `candela merge` needs in the JSON");
   cmd->add_option("--false-colour", opt->false_colour, "Write each illuminance grid as a false-colour PNG with a legend in lux");
   cmd->add_option("--scale", opt->scale, "False-colour scale")->check(CLI::IsMember({"linear", "log"}))->capture_default_str();
   cmd->callback([opt, &exit_code] {

@@ -22,6 +22,7 @@
 #include "imaging/ocio_config.h"
 #include "imaging/png_writer.h"
 #include "app/integrator_options.h"
+#include "app/part_option.h"
 #include "integrators/renderer.h"
 #include "integrators/unsampled_light_check.h"
 #include "scenes/scene_error.h"
@@ -41,6 +42,7 @@ struct RenderOptions {
   std::optional<double> exposure_ev;
   std::string light_selection = "power";
   std::string resolution;  // "WxH", overriding the camera's
+  std::string part;        // "k/N": a share of a split run (part_option.h)
   IntegratorOptions integrator;
 };
 
@@ -61,6 +63,7 @@ std::atomic<bool> g_interrupted{false};
 extern "C" void on_interrupt(int) { g_interrupted = true; }
 
 int run(const RenderOptions& opt) {
+  const std::optional<PartSpec> part = opt.part.empty() ? std::nullopt : std::optional<PartSpec>(parse_part(opt.part));
   SceneDescription d = opt.scene.empty() ? parse_scene(kDefaultSceneJson, kDefaultSceneName) : load_scene_file(opt.scene);
   if (!d.camera) throw SceneError(d.file + ": camera: expected a camera to render an image (the scene has none)");
   if (!opt.resolution.empty()) std::tie(d.camera->width, d.camera->height) = parse_resolution(opt.resolution);
@@ -88,6 +91,16 @@ int run(const RenderOptions& opt) {
   const IntegratorPlan plan = plan_integrator(*scene, integrator_settings);
   const auto integrator = make_integrator(*scene, integrator_settings, plan);
   std::cerr << "candela render: integrator " << integrator->name() << " (" << plan.reason << ")\n";
+  // A part of a split run renders its share of the samples (part_option.h).
+  const std::uint64_t total_spp = static_cast<std::uint64_t>(settings.spp);
+  SampleRange part_range{0, total_spp};
+  if (part) {
+    part_range = part_samples(*part, total_spp, "sample per pixel");
+    settings.first_sample = static_cast<int>(part_range.begin);
+    settings.spp = static_cast<int>(part_range.end);
+    std::cerr << "candela render: part " << part->text() << ": samples " << part_range.begin << " to "
+              << part_range.end << " of " << total_spp << " per pixel\n";
+  }
   // Light the chosen estimator cannot sample, said before the render, not hidden in it.
   std::vector<std::string> image_warnings;
   if (integrator->name() == "path") image_warnings = check_unsampled_light(*scene, {}, {}).image_warnings;
@@ -145,7 +158,14 @@ int run(const RenderOptions& opt) {
   }
   meta.extra["candela.samplesRequested"] = std::to_string(settings.spp);
   meta.extra["candela.stoppedEarly"] = stats.stopped_early ? "true" : "false";
-  const auto written = write_exr(opt.output, image, meta);
+  std::vector<ExrExtraChannel> part_layers;
+  if (part) {
+    add_part_metadata(meta, *part, part_range, total_spp, scene_content_hash(opt.scene, kDefaultSceneJson),
+                      render_part_settings(*integrator, settings, total_spp, c.width, c.height,
+                                           bins ? bins->to_string() : "", opt.light_selection));
+    part_layers = part_channels(film);
+  }
+  const auto written = write_exr(opt.output, image, meta, part_layers);
   if (written.non_finite_values)
     std::cerr << "candela render: warning: " << written.non_finite_values << " non-finite values written as 0\n";
   // The image's error bar in one figure: the median over pixels with Y > 0
@@ -204,6 +224,9 @@ void add_render_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"power", "uniform"}))
       ->capture_default_str();
   add_integrator_options(*cmd, opt->integrator);
+  cmd->add_option("--part", opt->part,
+                  "Render part k/N (k 0-based) of a run split into N: its share of the samples, with the counts "
+                  "`candela merge` needs");
   cmd->add_option("--ocio-config", opt->ocio_config, "OCIO config (default: $OCIO, else Candela's own)");
   cmd->callback([opt, &exit_code] {
     try {

@@ -8,6 +8,7 @@ candela_library(imaging
     atomic_file.cpp
     display_pipeline.cpp
     exposure.cpp
+    exr_merge.cpp
     exr_reader.cpp
     exr_spectral_layout.cpp
     exr_writer.cpp

@@ -31,7 +31,7 @@ constexpr const char* kRgbNames[3] = {"R", "G", "B"};
 constexpr std::array<const char*, 5> kReservedNames = {"name", "type", "version", "chunkCount", "tiles"};
 
 Imf::Header make_header(const XyzImage& image, const RenderMetadata& metadata,
-                        const std::vector<std::string>& spectral_names) {
+                        const std::vector<std::string>& spectral_names, const std::vector<ExrExtraChannel>& extra) {
   // to_strings() validates the extra names against Candela's own.
   const std::map<std::string, std::string> strings = metadata.to_strings();
 
@@ -43,6 +43,16 @@ Imf::Header make_header(const XyzImage& image, const RenderMetadata& metadata,
   if (image.has_y_standard_error()) {
     header.channels().insert(kYStandardErrorChannel, Imf::Channel(Imf::FLOAT));
     header.insert(kStandardErrorUnitsKey, Imf::StringAttribute(kStandardErrorUnits));
+  }
+
+  const std::size_t pixels = static_cast<std::size_t>(image.width()) * static_cast<std::size_t>(image.height());
+  for (const ExrExtraChannel& c : extra) {
+    const bool is_uint = !c.uint_values.empty();
+    if (c.name.empty() || header.channels().findChannel(c.name))
+      throw std::invalid_argument("write_exr: extra channel '" + c.name + "' is empty or clashes with a channel");
+    if ((is_uint ? c.uint_values.size() : c.float_values.size()) != pixels)
+      throw std::invalid_argument("write_exr: extra channel '" + c.name + "' does not have one value per pixel");
+    header.channels().insert(c.name, Imf::Channel(is_uint ? Imf::UINT : Imf::FLOAT));
   }
 
   Imf::addChromaticities(header, Imf::Chromaticities());  // Rec.709 primaries, D65: the R, G, B channels
@@ -72,7 +82,7 @@ Imf::Header make_header(const XyzImage& image, const RenderMetadata& metadata,
 // Converts and writes the scanlines in strips, so that the float copies made
 // for sanitising never exceed kStripRows rows.
 std::size_t write_pixels(Imf::OutputFile& file, const XyzImage& image,
-                         const std::vector<std::string>& spectral_names) {
+                         const std::vector<std::string>& spectral_names, std::vector<ExrExtraChannel> extra) {
   const int w = image.width(), h = image.height();
   const std::size_t bins = image.bin_count();
   const std::size_t strip_pixels = static_cast<std::size_t>(w) * kStripRows;
@@ -82,6 +92,7 @@ std::size_t write_pixels(Imf::OutputFile& file, const XyzImage& image,
   const std::size_t px_stride = 3 * sizeof(float);
   const std::size_t bin_stride = bins * sizeof(float);
   std::size_t replaced = 0;
+  for (ExrExtraChannel& c : extra) replaced += replace_non_finite_with_zero(std::span<float>(c.float_values));
 
   for (int y0 = 0; y0 < h; y0 += kStripRows) {
     const int rows = std::min(kStripRows, h - y0);
@@ -120,6 +131,15 @@ std::size_t write_pixels(Imf::OutputFile& file, const XyzImage& image,
     if (!y_error.empty())
       fb.insert(kYStandardErrorChannel,
                 Imf::Slice::Make(Imf::FLOAT, y_error.data(), origin, w, rows, sizeof(float)));
+    for (ExrExtraChannel& c : extra) {
+      // Slices address the whole image; OpenEXR reads only the rows of this strip.
+      if (!c.uint_values.empty())
+        fb.insert(c.name, Imf::Slice::Make(Imf::UINT, c.uint_values.data(), IMATH_NAMESPACE::V2i(0, 0), w, h,
+                                           sizeof(std::uint32_t)));
+      else
+        fb.insert(c.name, Imf::Slice::Make(Imf::FLOAT, c.float_values.data(), IMATH_NAMESPACE::V2i(0, 0), w, h,
+                                           sizeof(float)));
+    }
     file.setFrameBuffer(fb);
     file.writePixels(rows);
   }
@@ -129,6 +149,11 @@ std::size_t write_pixels(Imf::OutputFile& file, const XyzImage& image,
 }  // namespace
 
 ExrWriteResult write_exr(const std::filesystem::path& path, const XyzImage& image, const RenderMetadata& metadata) {
+  return write_exr(path, image, metadata, {});
+}
+
+ExrWriteResult write_exr(const std::filesystem::path& path, const XyzImage& image, const RenderMetadata& metadata,
+                         const std::vector<ExrExtraChannel>& extra) {
   if (image.empty()) throw std::invalid_argument("write_exr: empty image for '" + path.string() + "'");
   std::vector<std::string> spectral_names;
   for (double nm : image.bin_centres_nm()) spectral_names.push_back(spectral_channel_name(nm));
@@ -136,13 +161,13 @@ ExrWriteResult write_exr(const std::filesystem::path& path, const XyzImage& imag
     if (spectral_names[i] == spectral_names[i - 1])
       throw std::invalid_argument("write_exr: bin centres " + spectral_names[i] +
                                   " coincide at the layout's 6-decimal precision");
-  const Imf::Header header = make_header(image, metadata, spectral_names);
+  const Imf::Header header = make_header(image, metadata, spectral_names, extra);
 
   ExrWriteResult result;
   write_file_atomically(path, "EXR image", [&](const std::filesystem::path& temp) {
     {
       Imf::OutputFile file(temp.c_str(), header);
-      result.non_finite_values = write_pixels(file, image, spectral_names);
+      result.non_finite_values = write_pixels(file, image, spectral_names, extra);
     }
     // OutputFile's destructor writes the line offset table and swallows
     // errors; reading the header back proves the file is whole.

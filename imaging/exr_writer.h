@@ -24,6 +24,9 @@
 #include <cstddef>
 #include <filesystem>
 
+#include <vector>
+
+#include "imaging/exr_extra_channel.h"
 #include "imaging/render_metadata.h"
 #include "imaging/xyz_image.h"
 
@@ -53,5 +56,9 @@ struct ExrWriteResult {
 // (before touching the file system), std::runtime_error if writing fails.
 ExrWriteResult write_exr(const std::filesystem::path& path, const XyzImage& image,
                          const RenderMetadata& metadata = {});
+// The same, with further channels (each with width * height values; a name that clashes with the image's own is
+// rejected with std::invalid_argument). Their non-finite values are written as 0 and counted too.
+ExrWriteResult write_exr(const std::filesystem::path& path, const XyzImage& image, const RenderMetadata& metadata,
+                         const std::vector<ExrExtraChannel>& extra);
 
 }  // namespace candela

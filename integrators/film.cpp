@@ -1,5 +1,6 @@
 #include "integrators/film.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -76,6 +77,13 @@ double Film::y_standard_error(int x, int y) const {
   const double n = static_cast<double>(p.n), mean = p.sum[1] / n;
   const double var = std::max(0.0, (p.sum_y2 / n - mean * mean) * n / (n - 1.0));
   return std::sqrt(var / n);
+}
+
+double Film::y_m2(int x, int y) const {
+  const Pixel& p = pixels_[index(x, y)];
+  if (p.n == 0) return 0.0;
+  const double n = static_cast<double>(p.n), mean = p.sum[1] / n;
+  return std::max(0.0, (p.sum_y2 / n - mean * mean) * n);
 }
 
 double Film::spectral(int x, int y, std::size_t b) const {

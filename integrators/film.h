@@ -48,6 +48,9 @@ class Film {
   std::uint64_t samples(int x, int y) const { return pixels_[index(x, y)].n; }
   // Mean X, Y, Z of a pixel (Y in cd/m^2).
   void xyz(int x, int y, double out[3]) const;
+  // The sum of squared deviations of the pixel's Y samples from their mean, (cd/m^2)^2: with samples() what a
+  // split run's part stores so that its parts' standard errors combine exactly (Chan et al.).
+  double y_m2(int x, int y) const;
   // Standard error of the pixel's Y (cd/m^2).
   double y_standard_error(int x, int y) const;
   // Mean spectral radiance of bin b, W m^-2 sr^-1 nm^-1.

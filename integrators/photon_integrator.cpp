@@ -189,8 +189,8 @@ RenderStats PhotonIntegrator::render(const PerspectiveCamera& camera, const Rend
   stats.spp_requested = settings.spp;
   const int w = camera.width(), h = camera.height();
   // One pass per sample per pixel; a stop keeps whole passes (the first always runs).
-  for (int pass = 0; pass < settings.spp; ++pass) {
-    if (pass > 0 && control.stop_requested(elapsed())) {
+  for (int pass = settings.first_sample; pass < settings.spp; ++pass) {
+    if (pass > settings.first_sample && control.stop_requested(elapsed())) {
       stats.stopped_early = true;
       break;
     }
@@ -219,7 +219,7 @@ RenderStats PhotonIntegrator::render(const PerspectiveCamera& camera, const Rend
     stats.rays += RayCounts{camera_rays.load(), bounce_rays.load(), shadow_rays.load(), skipped.load()};
     ++stats.passes_completed;
     stats.paths += static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
-    if (control.progress) control.progress(static_cast<double>(pass + 1) / settings.spp, elapsed());
+    if (control.progress) control.progress(static_cast<double>(pass + 1 - settings.first_sample) / (settings.spp - settings.first_sample), elapsed());
   }
   stats.seconds = elapsed();
   return stats;

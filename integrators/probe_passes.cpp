@@ -22,8 +22,8 @@ void run_probe_passes(const std::vector<ProbePoint>& points, const ProbeRunSetti
       run.stopped_early = true;
       break;
     }
-    estimate(pass, values);
-    const double t = radius2_scale ? radius2_scale(pass) : 0.0;
+    estimate(settings.first_sample + pass, values);
+    const double t = radius2_scale ? radius2_scale(settings.first_sample + pass) : 0.0;
     bool all_converged = true;
     for (std::size_t k = 0; k < points.size(); ++k) {
       ProbePointResult& out = run.probes[points[k].probe].points[points[k].index];

@@ -98,7 +98,7 @@ ProbeRun run_probes(const Scene& scene, const std::vector<ProbeDescription>& pro
       const auto t0 = clock::now();
       const std::uint64_t key = (static_cast<std::uint64_t>(q.probe) << 32) | q.index;
       for (std::uint64_t s = ch.first; s < ch.last; ++s) {
-        SampleStream stream(settings.seed, key, s);
+        SampleStream stream(settings.seed, key, settings.first_sample + s);
         const ProbeValue v = q.luminance ? estimator.luminance(q.position, q.direction, q.aperture, stream)
                                          : estimator.illuminance(q.position, q.normal, stream);
         const bool finite = std::isfinite(v.photopic) && std::isfinite(v.scotopic);

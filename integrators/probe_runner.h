@@ -35,6 +35,9 @@ struct ProbeRunSettings {
   double time_limit_s = 0.0;            // 0: none
   std::uint64_t max_samples = 1ull << 40;
   std::uint64_t seed = 0;
+  // The first sample index (pass-based integrators: pass) of the run: samples [first_sample, first_sample +
+  // samples) are taken. 0 for a whole run; a part's first index for a share of a split run (sample_range.h).
+  std::uint64_t first_sample = 0;
   int threads = 0;
   // Probes stop paths by Russian roulette only once their throughput is
   // below 0.1 (images: 1). Measured with `candela measure --threads 1` in one

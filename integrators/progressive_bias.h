@@ -15,6 +15,7 @@
 //
 // The sums merge exactly (a split run adds its parts).
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -30,6 +31,14 @@ class ProgressiveBiasFit {
   void merge(const ProgressiveBiasFit& o) {
     n_ += o.n_, sum_t_ += o.sum_t_;
     s_ += o.s_, st_ += o.st_, stt_ += o.stt_, sx_ += o.sx_, stx_ += o.stx_, sxx_ += o.sxx_;
+  }
+  // The running sums (sum t, then the weighted sums below), to store a split run's part and restore it.
+  std::array<double, 7> sums() const { return {sum_t_, s_, st_, stt_, sx_, stx_, sxx_}; }
+  static ProgressiveBiasFit from_sums(std::uint64_t n, const std::array<double, 7>& v) {
+    ProgressiveBiasFit f;
+    f.n_ = n;
+    f.sum_t_ = v[0], f.s_ = v[1], f.st_ = v[2], f.stt_ = v[3], f.sx_ = v[4], f.stx_ = v[5], f.sxx_ = v[6];
+    return f;
   }
   std::uint64_t count() const { return n_; }
   // Needs 3 passes or more with different radii.

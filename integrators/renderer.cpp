@@ -26,10 +26,11 @@ RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, co
   // Passes of a few samples each: stopping keeps whole passes (and any tiles
   // done of the next). The first pass is one sample per pixel and always runs
   // to the end, so a stopped render still covers every pixel.
-  const auto pass_end = [&](int first) { return std::min(settings.spp, first == 0 ? 1 : first + 4); };
-  for (int first = 0; first < settings.spp && !stop; first = pass_end(first)) {
+  const int begin = settings.first_sample;
+  const auto pass_end = [&](int first) { return std::min(settings.spp, first == begin ? first + 1 : first + 4); };
+  for (int first = begin; first < settings.spp && !stop; first = pass_end(first)) {
     const int last = pass_end(first);
-    const bool cancellable = first > 0;
+    const bool cancellable = first > begin;
     tbb::parallel_for(tbb::blocked_range2d<int>(0, h, 16, 0, w, 16), [&](const tbb::blocked_range2d<int>& tile) {
       if (cancellable && stop.load(std::memory_order_relaxed)) return;
       RayCounts rays;
@@ -55,7 +56,7 @@ RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, co
       if (control.stop_requested(elapsed())) stop = true;
     });
     if (!stop || !cancellable) ++stats.passes_completed;
-    if (control.progress) control.progress(static_cast<double>(last) / settings.spp, elapsed());
+    if (control.progress) control.progress(static_cast<double>(last - begin) / (settings.spp - begin), elapsed());
   }
   stats.stopped_early = stop.load();
   stats.seconds = elapsed();

@@ -40,6 +40,9 @@ struct RenderStats {
 
 struct RenderSettingsResolved {
   int spp = 64;
+  // Samples (passes) [first_sample, spp) are rendered: 0 for a whole run, a part's first index for a share of a
+  // split run (sample_range.h).
+  int first_sample = 0;
   PathTracerSettings tracer;
   std::uint64_t seed = 0;
   WavelengthStrategy wavelengths = WavelengthStrategy::visible;

@@ -34,7 +34,19 @@ class RunningStatistics {
     mean_ = sum() / n;
   }
 
+  // An accumulator restored from its moments (as a split run's part file stores them): n samples with this mean
+  // and sum of squared deviations m2.
+  static RunningStatistics from_moments(std::uint64_t n, double mean, double m2) {
+    RunningStatistics s;
+    s.n_ = n;
+    s.mean_ = n ? mean : 0.0;
+    s.m2_ = n ? m2 : 0.0;
+    s.sum_ = s.mean_ * static_cast<double>(n);
+    return s;
+  }
+
   std::uint64_t count() const { return n_; }
+  double m2() const { return m2_; }
   double sum() const { return sum_ + compensation_; }
   double mean() const { return n_ ? mean_ : 0.0; }
   double variance() const { return n_ > 1 ? m2_ / static_cast<double>(n_ - 1) : 0.0; }

@@ -248,8 +248,8 @@ RenderStats SppmIntegrator::render(const PerspectiveCamera& camera, const Render
   PassPoints points;
   points.resize(pixels);
   VisiblePointGrid grid;
-  for (int pass = 0; pass < settings.spp; ++pass) {
-    if (pass > 0 && control.stop_requested(elapsed())) {
+  for (int pass = settings.first_sample; pass < settings.spp; ++pass) {
+    if (pass > settings.first_sample && control.stop_requested(elapsed())) {
       stats.stopped_early = true;
       break;
     }
@@ -306,12 +306,12 @@ RenderStats SppmIntegrator::render(const PerspectiveCamera& camera, const Render
       m.per_pixel_bytes = samples.capacity() * sizeof(PassSample);
       m.grid_bytes = grid.bytes();
       std::lock_guard lock(memory_mutex_);
-      if (pass == 0 || m.total() > memory_.total()) memory_ = m;
+      if (pass == settings.first_sample || m.total() > memory_.total()) memory_ = m;
     }
     stats.rays += RayCounts{camera_rays.load(), bounce_rays.load() + photon_rays, shadow_rays.load(), 0};
     ++stats.passes_completed;
     stats.paths += pixels;
-    if (control.progress) control.progress(static_cast<double>(pass + 1) / settings.spp, elapsed());
+    if (control.progress) control.progress(static_cast<double>(pass + 1 - settings.first_sample) / (settings.spp - settings.first_sample), elapsed());
   }
   stats.seconds = elapsed();
   return stats;
