@@ -28,3 +28,17 @@ endforeach()
 if(TARGET integrators_tests)
   target_link_libraries(integrators_tests PRIVATE nlohmann_json::nlohmann_json)
 endif()
+
+# The Slurm job-array test (scripts/cluster-test, run by .ci/run): its comparison tool is built with the tests;
+# the test itself joins CTest only with -DCANDELA_CLUSTER_TEST=ON, under the label "cluster", since it starts
+# Slurm daemons as root.
+if(TARGET imaging)
+  add_executable(part_compare cluster/part_compare.cpp)
+  target_link_libraries(part_compare PRIVATE candela::imaging nlohmann_json::nlohmann_json candela_warnings)
+  option(CANDELA_CLUSTER_TEST "Register the Slurm job-array test (needs root, slurm-wlm and munge)" OFF)
+  if(CANDELA_CLUSTER_TEST)
+    add_test(NAME cluster.slurm_job_array
+             COMMAND ${PROJECT_SOURCE_DIR}/scripts/cluster-test $<TARGET_FILE:candela> $<TARGET_FILE:part_compare>)
+    set_tests_properties(cluster.slurm_job_array PROPERTIES LABELS cluster TIMEOUT 600)
+  endif()
+endif()
