@@ -29,7 +29,7 @@ std::string join(const std::vector<std::uint64_t>& v) {
 
 int run(const MergeOptions& opt) {
   if (opt.output.empty() == opt.json.empty())
-    throw std::invalid_argument("merge: expected exactly one of -o OUT.exr (render parts) or --json OUT.json "
+    throw std::invalid_argument("expected exactly one of -o OUT.exr (render parts) or --json OUT.json "
                                 "(measure parts)");
   if (!opt.output.empty()) {
     std::vector<std::filesystem::path> files(opt.parts.begin(), opt.parts.end());
