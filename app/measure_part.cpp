@@ -94,8 +94,11 @@ ojson merge_measure_parts(const std::vector<std::string>& files, bool allow_inco
     if (!f.json.contains("part") || !f.json.contains("probes"))
       throw std::invalid_argument(path + ": part: expected a part of a split run (written by `candela measure --part "
                                   "k/N --json`); this file has no \"part\" record");
+    if (!part_field(f, "index").is_number_unsigned() || !part_field(f, "count").is_number_unsigned())
+      throw std::invalid_argument(path + ": part: expected whole numbers for index and count");
     f.index = part_field(f, "index").get<std::uint64_t>();
     f.count = part_field(f, "count").get<std::uint64_t>();
+    if (f.count == 0) throw std::invalid_argument(path + ": part.count: expected at least 1");
     parts.push_back(std::move(f));
   }
   const PartFile& first = parts.front();
@@ -132,7 +135,7 @@ ojson merge_measure_parts(const std::vector<std::string>& files, bool allow_inco
   const ojson& probes0 = first.json.at("probes");
   std::vector<ProbeDescription> descriptions(probes0.size());
   std::vector<ProbeResult> results(probes0.size());
-  for (std::size_t i = 0; i < probes0.size(); ++i) {
+  for (std::size_t i = 0; i < probes0.size(); ++i) try {
     const ojson& p = probes0[i];
     ProbeDescription& d = descriptions[i];
     d.name = p.at("name").get<std::string>();
@@ -149,11 +152,14 @@ ojson merge_measure_parts(const std::vector<std::string>& files, bool allow_inco
         const ojson& pos = p["points"].at(k).at("position");
         r.points[k].position = {pos[0].get<float>(), pos[1].get<float>(), pos[2].get<float>()};
       }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(first.path + ": probes[" + std::to_string(i) + "]: expected the fields a part of "
+                                "`candela measure --part` writes (" + e.what() + ")");
   }
   ojson stopped = ojson::array(), indices = ojson::array(), names = ojson::array();
   double total_time = 0.0;
   std::sort(parts.begin(), parts.end(), [](const PartFile& a, const PartFile& b) { return a.index < b.index; });
-  for (const PartFile& f : parts) {
+  for (const PartFile& f : parts) try {
     const ojson& probes = f.json.at("probes");
     if (probes.size() != probes0.size())
       throw std::invalid_argument("" + f.path + " has " + std::to_string(probes.size()) + " probes, " +
@@ -186,6 +192,9 @@ ojson merge_measure_parts(const std::vector<std::string>& files, bool allow_inco
     if (f.json.contains("run")) total_time += f.json["run"].value("total_time_s", 0.0);
     indices.push_back(f.index);
     names.push_back(f.path);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(f.path + ": probes: expected the fields a part of `candela measure --part` writes (" +
+                                e.what() + ")");
   }
 
   ojson out;

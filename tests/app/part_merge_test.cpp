@@ -231,6 +231,17 @@ TEST(PartMerge, MismatchedOrDuplicatePartsFailNamingTheFiles) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("duplicate"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "m.json"));
+  // A part whose moments were damaged: refused, naming the file.
+  json broken = read_json(ja);
+  broken["probes"][0]["moments"]["points"][0].erase("photopic");
+  const fs::path jc = dir / "broken.json";
+  std::ofstream(jc) << broken.dump();
+  const fs::path jd = dir / "d.json";
+  ASSERT_EQ(test::run_candela("measure " + m + " --seed 1 --part 1/2 --json " + jd.string()).exit_code, 0);
+  r = test::run_candela("merge " + jc.string() + " " + jd.string() + " --json " + (dir / "m.json").string(), true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find(jc.string() + ": probes"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "m.json"));
   // Bad --part values.
   r = test::run_candela("render " + args + " --part 2/2 -o " + (dir / "x.exr").string(), true);
   EXPECT_EQ(r.exit_code, 2);
