@@ -25,6 +25,7 @@
 #include "app/memory_check.h"
 #include "app/numeric_option.h"
 #include "app/stop_signals.h"
+#include "app/part_option.h"
 #include "integrators/renderer.h"
 #include "integrators/sppm_integrator.h"
 #include "integrators/unsampled_light_check.h"
@@ -45,6 +46,7 @@ struct RenderOptions {
   std::optional<double> exposure_ev;
   std::string light_selection = "power";
   std::string resolution;  // "WxH", overriding the camera's
+  std::string part;        // "k/N": a share of a split run (part_option.h)
   IntegratorOptions integrator;
 };
 
@@ -92,6 +94,7 @@ std::vector<MemoryNeed> render_memory(int width, int height, const std::optional
 const char* stop_reason(int signal) { return signal == SIGTERM ? " (SIGTERM)" : " (SIGINT)"; }
 
 int run(const RenderOptions& opt, const StopSignals& signals) {
+  const std::optional<PartSpec> part = opt.part.empty() ? std::nullopt : std::optional<PartSpec>(parse_part(opt.part));
   SceneDescription d = opt.scene.empty() ? parse_scene(kDefaultSceneJson, kDefaultSceneName) : load_scene_file(opt.scene);
   if (!d.camera) throw SceneError(d.file + ": camera: expected a camera to render an image (the scene has none)");
   if (!opt.resolution.empty()) std::tie(d.camera->width, d.camera->height) = parse_resolution(opt.resolution);
@@ -133,6 +136,16 @@ int run(const RenderOptions& opt, const StopSignals& signals) {
   const IntegratorPlan plan = plan_integrator(*scene, integrator_settings);
   const auto integrator = make_integrator(*scene, integrator_settings, plan);
   std::cerr << "candela render: integrator " << integrator->name() << " (" << plan.reason << ")\n";
+  // A part of a split run renders its share of the samples (part_option.h).
+  const std::uint64_t total_spp = static_cast<std::uint64_t>(settings.spp);
+  SampleRange part_range{0, total_spp};
+  if (part) {
+    part_range = part_samples(*part, total_spp, "sample per pixel");
+    settings.first_sample = static_cast<int>(part_range.begin);
+    settings.spp = static_cast<int>(part_range.end);
+    std::cerr << "candela render: part " << part->text() << ": samples " << part_range.begin << " to "
+              << part_range.end << " of " << total_spp << " per pixel\n";
+  }
   // Light the chosen estimator cannot sample, said before the render, not hidden in it.
   std::vector<std::string> image_warnings;
   if (integrator->name() == "path") image_warnings = check_unsampled_light(*scene, {}, {}).image_warnings;
@@ -201,9 +214,16 @@ int run(const RenderOptions& opt, const StopSignals& signals) {
             << fireflies.median << " cd/m2, max " << fireflies.max << " cd/m2)\n";
   meta.extra["candela.samplesRequested"] = std::to_string(settings.spp);
   meta.extra["candela.stoppedEarly"] = stats.stopped_early ? "true" : "false";
+  std::vector<ExrExtraChannel> part_layers;
+  if (part) {
+    add_part_metadata(meta, *part, part_range, total_spp, scene_content_hash(opt.scene, kDefaultSceneJson),
+                      render_part_settings(*integrator, settings, total_spp, c.width, c.height,
+                                           bins ? bins->to_string() : "", opt.light_selection));
+    part_layers = part_channels(film);
+  }
   const auto written = [&] {
     const StopSignals::Writing writing;  // a second signal now waits for the file to be complete
-    return write_exr(opt.output, image, meta);
+    return write_exr(opt.output, image, meta, part_layers);
   }();
   if (written.non_finite_values)
     std::cerr << "candela render: warning: " << written.non_finite_values << " non-finite values written as 0\n";
@@ -267,6 +287,9 @@ void add_render_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"power", "uniform"}))
       ->capture_default_str();
   add_integrator_options(*cmd, opt->integrator);
+  cmd->add_option("--part", opt->part,
+                  "Render part k/N (k 0-based) of a run split into N: its share of the samples, with the counts "
+                  "`candela merge` needs");
   cmd->add_option("--ocio-config", opt->ocio_config, "OCIO config (default: $OCIO, else Candela's own)");
   cmd->callback([opt, &exit_code] {
     try {
