@@ -57,10 +57,20 @@ nlohmann::json describe(const SceneDescription& d, const Scene& scene) {
   j["has_dispersive_materials"] = scene.has_dispersion();
   j["camera"] = d.camera ? nlohmann::json{{"resolution", {d.camera->width, d.camera->height}}, {"fov_deg", d.camera->fov_deg}}
                          : nlohmann::json(nullptr);
-  j["render"] = {{"spp", d.render.spp}, {"max_depth", d.render.max_depth}, {"seed", d.render.seed}};
+  j["render"] = {{"spp", d.render.spp}, {"max_depth", d.render.max_depth}, {"seed", d.render.seed},
+                 {"wavelengths", to_string(d.render.wavelengths)}};
+  const WavelengthDistribution& wl = scene.wavelengths();
+  nlohmann::json wavelengths{{"strategy", to_string(wl.strategy())},
+                             {"requested", to_string(wl.requested())},
+                             {"visible_share", wl.visible_share()},
+                             {"bins", wl.bins()},
+                             {"description", wl.describe()}};
+  if (wl.strategy() == WavelengthStrategy::adaptive) wavelengths["light_shares"] = wl.emitter_shares();
+  j["wavelengths"] = wavelengths;
   nlohmann::json builds = nlohmann::json::array(), skips = nlohmann::json::array();
   builds.push_back("Embree scene (" + std::to_string(d.shapes.size()) + " shapes)");
   builds.push_back("light sampler over " + std::to_string(scene.lights().size()) + " lights, power-proportional");
+  builds.push_back("wavelength distribution " + wl.describe());
   if (d.camera) builds.push_back("film " + std::to_string(d.camera->width) + "x" + std::to_string(d.camera->height));
   else skips.push_back("image (the scene has no camera)");
   if (!scene.has_specular()) skips.push_back("caustic paths: no specular surface");

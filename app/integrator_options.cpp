@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstdlib>
 
+#include "spectral/wavelength_distribution.h"
+
 namespace candela {
 
 void add_integrator_options(CLI::App& command, IntegratorOptions& o) {
@@ -30,8 +32,17 @@ void add_integrator_options(CLI::App& command, IntegratorOptions& o) {
       ->check(CLI::PositiveNumber);
   command.add_option("--sppm-photons", o.sppm_photons, "sppm: photons per pass (default: the image's pixels; probes 100000)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 32));
+  command.add_option("--wavelengths", o.wavelengths,
+                     "How wavelengths are drawn: adaptive (to the lights' emission times the colour-matching "
+                     "functions, mixed with the visible lobe), visible (the fixed lobe) or uniform; default: the "
+                     "scene's render.wavelengths, else adaptive")
+      ->check(CLI::IsMember({"adaptive", "visible", "uniform"}));
   command.add_flag("--shadow-photons", o.shadow_photons,
                    "photon: skip shadow rays where the lecture's shadow photons agree (an approximation)");
+}
+
+void apply_wavelength_option(const IntegratorOptions& o, SceneDescription& scene) {
+  if (!o.wavelengths.empty()) scene.render.wavelengths = parse_wavelength_strategy(o.wavelengths, "--wavelengths");
 }
 
 IntegratorSettings resolve_integrator_settings(const IntegratorOptions& o, const SceneDescription& scene,

@@ -21,9 +21,12 @@ struct IntegratorOptions {
   bool shadow_photons = false;
   std::optional<double> alpha, initial_radius;
   std::optional<std::uint64_t> sppm_photons;
+  std::string wavelengths;  // empty: the scene's render.wavelengths
 };
 
 void add_integrator_options(CLI::App& command, IntegratorOptions& options);
+// --wavelengths over the scene's render.wavelengths, before Scene::build prepares the distribution.
+void apply_wavelength_option(const IntegratorOptions& options, SceneDescription& scene);
 // The settings for this scene: the command line over the scene over the defaults. path carries the
 // path tracer's settings as the command already resolved them (max depth, roulette).
 IntegratorSettings resolve_integrator_settings(const IntegratorOptions& options, const SceneDescription& scene,

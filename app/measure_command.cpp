@@ -189,7 +189,8 @@ std::string csv_of(const nlohmann::ordered_json& probes) {
 }
 
 int run(const MeasureOptions& opt) {
-  const SceneDescription d = load_scene_file(opt.scene);
+  SceneDescription d = load_scene_file(opt.scene);
+  apply_wavelength_option(opt.integrator, d);
   if (d.probes.empty()) throw SceneError(d.file + ": probes: expected at least one probe to measure");
   const auto scene = Scene::build(d);
   for (const auto& w : scene->warnings()) std::cerr << "candela measure: warning: " << w << "\n";

@@ -73,6 +73,7 @@ int run(const RenderOptions& opt) {
     display.emplace(config, opt.display, opt.view,
                     opt.exposure_ev ? Exposure::manual(*opt.exposure_ev) : Exposure::automatic());
   }
+  apply_wavelength_option(opt.integrator, d);
   const auto scene = Scene::build(d, opt.light_selection == "uniform" ? LightSelection::uniform : LightSelection::power);
   for (const auto& w : scene->warnings()) std::cerr << "candela render: warning: " << w << "\n";
   const auto& c = *d.camera;

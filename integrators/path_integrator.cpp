@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "integrators/wavelength_parameters.h"
+
 namespace candela {
 
 PathIntegrator::PathIntegrator(const Scene& scene, PathTracerSettings settings) : scene_(scene), settings_(settings) {}
@@ -13,9 +15,11 @@ std::string PathIntegrator::summary() const {
 std::vector<IntegratorParameter> PathIntegrator::parameters() const {
   std::ostringstream threshold;
   threshold << settings_.roulette_threshold;
-  return {{"max_depth", std::to_string(settings_.max_depth)},
-          {"roulette_depth", std::to_string(settings_.roulette_depth)},
-          {"roulette_threshold", threshold.str()}};
+  std::vector<IntegratorParameter> p = {{"max_depth", std::to_string(settings_.max_depth)},
+                                        {"roulette_depth", std::to_string(settings_.roulette_depth)},
+                                        {"roulette_threshold", threshold.str()}};
+  add_wavelength_parameters(scene_.wavelengths(), p);
+  return p;
 }
 
 std::string PathIntegrator::error_meaning() const {

@@ -13,6 +13,7 @@
 #include "geometry/ray_offset.h"
 #include "integrators/probe_estimator.h"
 #include "integrators/pass_wavelengths.h"
+#include "integrators/wavelength_parameters.h"
 #include "integrators/probe_passes.h"
 #include "integrators/probe_points.h"
 #include "integrators/probe_sampling.h"
@@ -73,6 +74,7 @@ std::vector<IntegratorParameter> PhotonIntegrator::parameters() const {
     p.push_back({"global_k", std::to_string(settings_.global_k)});
     p.push_back({"global_max_radius_m", number(global_radius_)});
   }
+  add_wavelength_parameters(scene_.wavelengths(), p);
   return p;
 }
 
@@ -83,7 +85,7 @@ std::string PhotonIntegrator::error_meaning() const {
 
 PhotonIntegrator::PassMaps PhotonIntegrator::build_pass(std::uint64_t seed, std::uint64_t pass) const {
   PassMaps maps;
-  maps.lambda = pass_wavelengths(seed, pass);
+  maps.lambda = pass_wavelengths(scene_.wavelengths(), seed, pass);
   const auto build = [&](PhotonMapKind kind, std::uint64_t count, int k, float radius, PhotonTraceStats& stats) {
     std::vector<Photon> photons =
         trace_photons(scene_, kind, count, settings_.max_depth, maps.lambda, seed, pass, stats);

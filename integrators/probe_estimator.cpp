@@ -32,11 +32,11 @@ float probe_position_error(const glm::vec3& p, float scene_magnitude) {
 }
 
 
-ProbeEstimator::ProbeEstimator(const Scene& scene, PathTracerSettings settings, WavelengthStrategy wavelengths)
-    : scene_(scene), tracer_(scene, settings), wavelengths_(wavelengths) {}
+ProbeEstimator::ProbeEstimator(const Scene& scene, PathTracerSettings settings)
+    : scene_(scene), tracer_(scene, settings) {}
 
 ProbeValue ProbeEstimator::illuminance(const glm::vec3& p, const glm::vec3& n, SampleStream& stream) const {
-  SampledWavelengths lambda = SampledWavelengths::sample(wavelengths_, stream.wavelength_u());
+  SampledWavelengths lambda = scene_.wavelengths().sample(stream.wavelength_u());
   const LightSampleContext ctx{p, n};
   SampledSpectrum e(0.0f);
 
@@ -90,7 +90,7 @@ ProbeValue ProbeEstimator::illuminance(const glm::vec3& p, const glm::vec3& n, S
 
 ProbeValue ProbeEstimator::luminance(const glm::vec3& p, const glm::vec3& direction, float aperture_rad,
                                      SampleStream& stream) const {
-  SampledWavelengths lambda = SampledWavelengths::sample(wavelengths_, stream.wavelength_u());
+  SampledWavelengths lambda = scene_.wavelengths().sample(stream.wavelength_u());
   // Uniform over the cone of half-angle aperture around the viewing direction (the light seen travels against it).
   const Ray ray = probe_cone_ray(p, direction, aperture_rad, probe_position_error(p, scene_.coordinate_magnitude()),
                                  stream.pixel_offset());

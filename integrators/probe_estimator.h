@@ -38,8 +38,8 @@ struct ProbeValue {
 
 class ProbeEstimator {
  public:
-  ProbeEstimator(const Scene& scene, PathTracerSettings settings,
-                 WavelengthStrategy wavelengths = WavelengthStrategy::visible);
+  // Wavelengths are drawn from scene.wavelengths().
+  ProbeEstimator(const Scene& scene, PathTracerSettings settings);
 
   ProbeValue illuminance(const glm::vec3& p, const glm::vec3& n, SampleStream& stream) const;
   ProbeValue luminance(const glm::vec3& p, const glm::vec3& direction, float aperture_rad, SampleStream& stream) const;
@@ -47,7 +47,6 @@ class ProbeEstimator {
  private:
   const Scene& scene_;
   PathTracer tracer_;
-  WavelengthStrategy wavelengths_;
 };
 
 }  // namespace candela

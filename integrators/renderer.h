@@ -42,7 +42,6 @@ struct RenderSettingsResolved {
   int spp = 64;
   PathTracerSettings tracer;
   std::uint64_t seed = 0;
-  WavelengthStrategy wavelengths = WavelengthStrategy::visible;
   int threads = 0;  // 0: all cores
 };
 

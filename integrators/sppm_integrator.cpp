@@ -13,6 +13,7 @@
 #include "geometry/ray_offset.h"
 #include "integrators/next_event.h"
 #include "integrators/pass_wavelengths.h"
+#include "integrators/wavelength_parameters.h"
 #include "integrators/photon_density.h"
 #include "integrators/photon_tracer.h"
 #include "integrators/probe_estimator.h"
@@ -216,12 +217,14 @@ std::string SppmIntegrator::summary() const {
 }
 
 std::vector<IntegratorParameter> SppmIntegrator::parameters() const {
-  return {{"alpha", number(settings_.alpha)},
+  std::vector<IntegratorParameter> p = {{"alpha", number(settings_.alpha)},
           {"photons_per_pass", settings_.photons ? std::to_string(settings_.photons) : "image pixels (images), 100000 (probes)"},
           {"initial_radius_pixels", number(settings_.initial_radius_pixels)},
           {"probe_initial_radius_m", number(probe_radius_)},
           {"probe_samples", std::to_string(settings_.probe_samples)},
           {"max_depth", std::to_string(settings_.max_depth)}};
+  add_wavelength_parameters(scene_.wavelengths(), p);
+  return p;
 }
 
 std::string SppmIntegrator::error_meaning() const {
@@ -253,7 +256,7 @@ RenderStats SppmIntegrator::render(const PerspectiveCamera& camera, const Render
       stats.stopped_early = true;
       break;
     }
-    const SampledWavelengths lambda = pass_wavelengths(settings.seed, static_cast<std::uint64_t>(pass));
+    const SampledWavelengths lambda = pass_wavelengths(scene_.wavelengths(), settings.seed, static_cast<std::uint64_t>(pass));
     const float scale = static_cast<float>(std::sqrt(progressive_radius2_scale(static_cast<std::uint64_t>(pass), settings_.alpha)));
     std::atomic<std::uint64_t> camera_rays{0}, bounce_rays{0}, shadow_rays{0};
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -334,7 +337,7 @@ ProbeRun SppmIntegrator::measure(const std::vector<ProbeDescription>& probes, co
   visible.resize(samples.size());
   const auto radius2_scale = [&](std::uint64_t pass) { return progressive_radius2_scale(pass, settings_.alpha); };
   run_probe_passes(points, settings, run, [&](std::uint64_t pass, std::vector<ProbePassValue>& values) {
-    const SampledWavelengths lambda = pass_wavelengths(settings.seed, pass);
+    const SampledWavelengths lambda = pass_wavelengths(scene_.wavelengths(), settings.seed, pass);
     const double t = progressive_radius2_scale(pass, settings_.alpha);
     const float radius = probe_radius_ * static_cast<float>(std::sqrt(t));
     tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t k) {

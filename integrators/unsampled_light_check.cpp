@@ -130,7 +130,7 @@ class Tracer {
   void trace(const Light& light, std::size_t slot, std::uint64_t photon, Findings& out) const {
     ++out.traced;
     SampleStream stream(settings_.seed, photon, 0);
-    SampledWavelengths lambda = SampledWavelengths::sample_visible(stream.next_1d());
+    SampledWavelengths lambda = scene_.wavelengths().sample(stream.next_1d());
     const glm::vec2 u_position = stream.next_2d(), u_direction = stream.next_2d();
     const auto le = light.sample_le(u_position, u_direction, lambda);
     if (!le || le->radiance.is_black() || !(le->pdf_direction > 0.0f)) return;

@@ -93,6 +93,7 @@ class GoniometricLight final : public Light {
   std::optional<LightLeSample> sample_le(const glm::vec2& u_position, const glm::vec2& u_direction,
                                          const SampledWavelengths& lambda) const override;
   double radiant_power() const override;
+  Spectrum emission_spectrum() const override { return shape_; }
   LuminousFlux luminous_flux() const override;
   bool is_delta() const override { return true; }
   std::string describe() const override;

@@ -15,6 +15,7 @@
 #include "photometry/units.h"
 #include "spectral/sampled_spectrum.h"
 #include "spectral/sampled_wavelengths.h"
+#include "spectral/spectrum.h"
 
 namespace candela {
 
@@ -76,6 +77,11 @@ class Light {
   virtual double radiant_power() const = 0;
   // Luminous flux from the definition, lm (reported by `candela info`).
   virtual LuminousFlux luminous_flux() const = 0;
+  // The spectral shape of the emission, at any scale: every light here emits
+  // one spectrum times a factor of position and direction, so this times
+  // radiant_power() / (its integral over the range) is the spectral radiant
+  // power. The scene's adaptive wavelength distribution is built from it.
+  virtual Spectrum emission_spectrum() const = 0;
 
   virtual bool is_delta() const = 0;
   virtual std::string describe() const = 0;

@@ -115,6 +115,16 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection se
   }
   s->sampler_ = LightSampler(s->lights_, selection);
   s->emission_sampler_ = LightSampler(s->lights_, LightSelection::power);
+  switch (d.render.wavelengths) {
+    case WavelengthStrategy::uniform: s->wavelengths_ = WavelengthDistribution::uniform(); break;
+    case WavelengthStrategy::visible: s->wavelengths_ = WavelengthDistribution::visible(); break;
+    case WavelengthStrategy::adaptive: {
+      std::vector<WavelengthEmitter> emitters;
+      for (const Light* l : s->lights_) emitters.push_back({l->emission_spectrum(), l->radiant_power(), l->describe()});
+      s->wavelengths_ = WavelengthDistribution::adapted(emitters);
+      break;
+    }
+  }
   s->warnings_ = d.warnings;
   for (const auto& w : s->geometry_->warnings()) s->warnings_.push_back(w);
   return s;

@@ -14,6 +14,7 @@
 #include "lights/light_sampler.h"
 #include "lights/point_light.h"
 #include "scenes/scene_description.h"
+#include "spectral/wavelength_distribution.h"
 
 namespace candela {
 
@@ -54,6 +55,10 @@ class Scene {
   // radiant power through it.
   const glm::vec3& bounding_centre() const { return bounding_centre_; }
   float bounding_radius() const { return bounding_radius_; }
+  // The density every integrator draws the paths' wavelengths from: the
+  // strategy of the description's render.wavelengths, built here from the
+  // lights (emission_spectrum, radiant_power) for adaptive.
+  const WavelengthDistribution& wavelengths() const { return wavelengths_; }
   bool has_specular() const { return has_specular_; }
   bool has_dispersion() const { return has_dispersion_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -73,6 +78,7 @@ class Scene {
   std::vector<const Light*> lights_;
   LightSampler sampler_;
   LightSampler emission_sampler_;
+  WavelengthDistribution wavelengths_;
   float coordinate_magnitude_ = 0.0f;
   glm::vec3 bounds_min_{0.0f}, bounds_max_{0.0f};
   glm::vec3 bounding_centre_{0.0f};

@@ -39,6 +39,9 @@ struct RenderSettings {
   std::optional<double> roulette_threshold;
   // "auto", "path", "photon" or "sppm" (integrators/integrator_plan.h); the command line may override it.
   std::string integrator = "auto";
+  // How wavelengths are drawn (spectral/wavelength_distribution.h): render.wavelengths, "adaptive" (default),
+  // "visible" or "uniform"; the command line may override it. Scene::build prepares the distribution.
+  WavelengthStrategy wavelengths = WavelengthStrategy::adaptive;
 };
 
 struct ShapeDescription {

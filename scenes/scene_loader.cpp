@@ -19,6 +19,7 @@
 #include "scenes/transform.h"
 #include "spectral/cie_illuminants.h"
 #include "spectral/spectral_integration.h"
+#include "spectral/wavelength_distribution.h"
 #include "spectral/wavelength_range.h"
 
 namespace candela {
@@ -52,6 +53,10 @@ RenderSettings parse_render(JsonObject o) {
   r.integrator = o.string_or("integrator", r.integrator);
   if (r.integrator != "auto" && r.integrator != "path" && r.integrator != "photon" && r.integrator != "sppm")
     o.fail("integrator", "path, photon, sppm or auto");
+  const std::string wavelengths = o.string_or("wavelengths", to_string(r.wavelengths));
+  if (wavelengths != "adaptive" && wavelengths != "visible" && wavelengths != "uniform")
+    o.fail("wavelengths", "adaptive, visible or uniform");
+  r.wavelengths = parse_wavelength_strategy(wavelengths, "render.wavelengths");
   o.finish();
   return r;
 }

@@ -13,6 +13,7 @@ candela_library(spectral
     spectral_integration.cpp
     spectrum.cpp
     tabulated_spectrum.cpp
+    wavelength_distribution.cpp
 )
 # rgb_to_spectrum.cpp is added when present (work in progress elsewhere).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rgb_to_spectrum.cpp)

@@ -1,6 +1,7 @@
 #include "spectral/sampled_wavelengths.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace candela {
 namespace {
@@ -47,6 +48,13 @@ double sample_visible_wavelength(double u, const VisibleLobe& lobe, double& s) {
 
 }  // namespace
 
+double visible_wavelength_cdf(double lambda_nm) {
+  if (!(lambda_nm > kLambdaMin)) return 0.0;
+  if (lambda_nm >= kLambdaMax) return 1.0;
+  const VisibleLobe& lobe = visible_lobe();
+  return (tanh_at(lambda_nm) - lobe.t0) / (lobe.t1 - lobe.t0);
+}
+
 double sample_visible_wavelength(double u) {
   double s;
   return sample_visible_wavelength(u, visible_lobe(), s);
@@ -86,7 +94,20 @@ SampledWavelengths SampledWavelengths::sample_visible(double u) {
 }
 
 SampledWavelengths SampledWavelengths::sample(WavelengthStrategy strategy, double u) {
-  return strategy == WavelengthStrategy::uniform ? sample_uniform(u) : sample_visible(u);
+  switch (strategy) {
+    case WavelengthStrategy::uniform: return sample_uniform(u);
+    case WavelengthStrategy::visible: return sample_visible(u);
+    case WavelengthStrategy::adaptive: break;
+  }
+  throw std::invalid_argument("adaptive wavelength sampling needs the scene's WavelengthDistribution");
+}
+
+SampledWavelengths SampledWavelengths::from_samples(const std::array<float, kSize>& lambda,
+                                                    const std::array<float, kSize>& pdf) {
+  SampledWavelengths w;
+  w.lambda_ = lambda;
+  w.pdf_ = pdf;
+  return w;
 }
 
 void SampledWavelengths::terminate_secondary() {

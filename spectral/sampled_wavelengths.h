@@ -17,8 +17,9 @@
 namespace candela {
 
 enum class WavelengthStrategy {
-  uniform,  // uniform over [kLambdaMin, kLambdaMax]
-  visible,  // importance sampling of the visible range (see visible_wavelength_pdf)
+  uniform,   // uniform over [kLambdaMin, kLambdaMax]
+  visible,   // importance sampling of the visible range (see visible_wavelength_pdf)
+  adaptive,  // adapted to a scene's lights: needs a WavelengthDistribution (wavelength_distribution.h)
 };
 
 class SampledWavelengths {
@@ -26,9 +27,14 @@ class SampledWavelengths {
   static constexpr int kSize = kSpectrumSamples;
 
   // u in [0, 1): one uniform number; the companions are stratified from it.
+  // uniform or visible; adaptive throws std::invalid_argument (it needs the
+  // scene's WavelengthDistribution, which draws its own).
   static SampledWavelengths sample(WavelengthStrategy strategy, double u);
   static SampledWavelengths sample_uniform(double u, double lo = kLambdaMin, double hi = kLambdaMax);
   static SampledWavelengths sample_visible(double u);
+  // Wavelengths drawn elsewhere (WavelengthDistribution), each with the
+  // density it was drawn from.
+  static SampledWavelengths from_samples(const std::array<float, kSize>& lambda, const std::array<float, kSize>& pdf);
 
   float operator[](int i) const { return lambda_[i]; }
   float pdf(int i) const { return pdf_[i]; }
@@ -47,6 +53,8 @@ class SampledWavelengths {
 // The importance density used by WavelengthStrategy::visible: a sech^2 lobe
 // centred in the visible range, normalised exactly over [kLambdaMin, kLambdaMax].
 double visible_wavelength_pdf(double lambda_nm);
+// Its cumulative distribution (0 below the range, 1 above), exact.
+double visible_wavelength_cdf(double lambda_nm);
 // Inverse of its cumulative distribution: u in [0, 1] -> nm.
 double sample_visible_wavelength(double u);
 
