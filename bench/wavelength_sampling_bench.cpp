@@ -75,6 +75,7 @@ Result run(const Case& c, const char* wavelengths, std::uint64_t samples, std::o
   s.samples = samples;
   s.rel_error = rel_error;
   s.max_samples = 1ull << 27;
+  s.time_limit_s = 60.0;  // the lobe on a 0.1 nm line: reported as not converged past a minute
   s.seed = seed;
   s.threads = 2;
   s.tracer.max_depth = d.render.max_depth;

@@ -13,7 +13,7 @@ namespace candela {
 
 inline void add_wavelength_parameters(const WavelengthDistribution& d, std::vector<IntegratorParameter>& out) {
   std::string name = to_string(d.strategy());
-  if (d.requested() != d.strategy()) name += " (" + to_string(d.requested()) + " asked for: no light emits in the range)";
+  if (d.requested() != d.strategy()) name += " (" + to_string(d.requested()) + " asked for; `candela info` says why)";
   out.push_back({"wavelengths", name});
   if (d.strategy() == WavelengthStrategy::adaptive) {
     std::ostringstream share;

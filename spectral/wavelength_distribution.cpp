@@ -35,6 +35,8 @@ struct WavelengthDistribution::Table {
   std::vector<double> emitter_shares;
   std::vector<std::string> emitter_names;
   double visible_share = kDefaultVisibleShare;
+  // The relative variance per sample of the lights' luminance with this density and with the lobe.
+  double luminance_variance = 0.0, visible_luminance_variance = 0.0;
 };
 
 namespace {
@@ -181,7 +183,42 @@ WavelengthDistribution WavelengthDistribution::adapted(const std::vector<Wavelen
   }
 
   d.strategy_ = WavelengthStrategy::adaptive;
-  d.table_ = std::move(table);
+  d.table_ = table;
+
+  // The defensive choice: the relative variance per sample of the luminance (y-bar) of the lights' summed emission,
+  // hero and companions as sample() draws them, by deterministic quadrature over u, for this density and for the
+  // lobe. Where the lobe does better (broadband light: D65 x (x-bar + y-bar + z-bar) puts more samples in the blue
+  // than luminance needs), the scene gets the lobe.
+  Target luminance = g;
+  const auto relative_variance = [&](const WavelengthDistribution& w) {
+    constexpr int m = 8192;
+    double s = 0.0, s2 = 0.0;
+    for (int k = 0; k < m; ++k) {
+      const SampledWavelengths l = w.sample((k + 0.5) / m);
+      double x = 0.0;
+      for (int i = 0; i < SampledWavelengths::kSize; ++i) {
+        double e = 0.0;
+        for (std::size_t j = 0; j < luminance.spectra.size(); ++j) {
+          const double v = luminance.spectra[j](l[i]);
+          if (v > 0.0 && std::isfinite(v)) e += luminance.weights[j] * v;
+        }
+        x += e * cie_y_bar()(l[i]) / l.pdf(i);
+      }
+      x /= SampledWavelengths::kSize;
+      s += x;
+      s2 += x * x;
+    }
+    s /= m;
+    return s > 0.0 ? std::max(0.0, s2 / m - s * s) / (s * s) : 0.0;
+  };
+  table->luminance_variance = relative_variance(d);
+  table->visible_luminance_variance = relative_variance(WavelengthDistribution::visible());
+  if (!(table->luminance_variance < table->visible_luminance_variance)) {
+    WavelengthDistribution v;
+    v.requested_ = WavelengthStrategy::adaptive;
+    v.table_ = std::move(table);  // kept for describe(); strategy_ stays visible
+    return v;
+  }
   return d;
 }
 
@@ -261,16 +298,16 @@ double WavelengthDistribution::visible_share() const {
   return table_->visible_share;
 }
 
-std::size_t WavelengthDistribution::bins() const { return table_ ? table_->density.size() : 0; }
+std::size_t WavelengthDistribution::bins() const { return in_use() ? table_->density.size() : 0; }
 
 const std::vector<double>& WavelengthDistribution::edges() const {
   static const std::vector<double> kNone;
-  return table_ ? table_->edges : kNone;
+  return in_use() ? table_->edges : kNone;
 }
 
 const std::vector<double>& WavelengthDistribution::emitter_shares() const {
   static const std::vector<double> kNone;
-  return table_ ? table_->emitter_shares : kNone;
+  return in_use() ? table_->emitter_shares : kNone;
 }
 
 std::string WavelengthDistribution::describe() const {
@@ -281,7 +318,12 @@ std::string WavelengthDistribution::describe() const {
       return s.str();
     case WavelengthStrategy::visible:
       s << "visible: the fixed sech^2 lobe over " << kLambdaMin << "-" << kLambdaMax << " nm";
-      if (requested_ == WavelengthStrategy::adaptive) s << " (adaptive asked for, but no light emits in the range)";
+      if (requested_ == WavelengthStrategy::adaptive && table_) {
+        s << std::setprecision(3) << " (adaptive asked for; the lobe estimates the lights' luminance better: relative "
+          << "variance per sample " << table_->visible_luminance_variance << " vs " << table_->luminance_variance << ")";
+      } else if (requested_ == WavelengthStrategy::adaptive) {
+        s << " (adaptive asked for, but no light emits in the range)";
+      }
       return s.str();
     case WavelengthStrategy::adaptive: break;
   }
@@ -295,7 +337,9 @@ std::string WavelengthDistribution::describe() const {
     s << " " << 100.0 * t.emitter_shares[l] << " %";
     first = false;
   }
-  s << "), " << 100.0 * t.visible_share << " % the visible lobe; " << t.density.size() << " bins";
+  s << "), " << 100.0 * t.visible_share << " % the visible lobe; " << t.density.size()
+    << " bins; relative variance per sample of the lights' luminance " << t.luminance_variance << " (the lobe: "
+    << t.visible_luminance_variance << ")";
   return s.str();
 }
 

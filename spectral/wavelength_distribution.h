@@ -42,14 +42,13 @@
 
 namespace candela {
 
-// The share of the visible lobe in the adaptive mixture. Measured
-// (README "Wavelength sampling", bench/wavelength_sampling_bench.cpp): the
-// variance of a line-lit probe grows as about 1 / (1 - a), while a broadband
-// scene (D65, A) loses nothing from a anywhere in 0.1 .. 0.5; 0.2 keeps a
-// sodium or laser scene within 25 % of the pure scene-adapted variance and
-// bounds the loss in a scene whose materials select wavelengths the lights
-// barely emit (a green filter under a sodium lamp) to a factor 1 / a = 5
-// over the fixed lobe.
+// The share of the visible lobe in the adaptive mixture. Measured (relative
+// variance per sample of F11's Y, hero estimator, quadrature over u): 0.0086
+// at a = 0.1, 0.018 at 0.2, 0.034 at 0.3, 0.064 at 0.5, against 1.25 with the
+// lobe alone; its X and Z are best near 0.2-0.3 (0.029 / 0.035 at 0.2). The
+// density is never below a times the lobe's, so wherever the materials select
+// wavelengths the lights barely emit (a green filter under a sodium lamp) the
+// variance is at most 1 / a = 5 times the lobe's. 0.2 balances the two.
 inline constexpr double kDefaultVisibleShare = 0.2;
 
 // "adaptive", "visible", "uniform"; anything else throws std::invalid_argument
@@ -86,7 +85,10 @@ class WavelengthDistribution {
   // Its inverse: u in [0, 1] -> nm, monotone non-decreasing in u.
   double inverse_cdf(double u) const;
 
-  // What is used: adaptive, visible or uniform.
+  // What is used: adaptive, visible or uniform. adapted() keeps the lobe when
+  // it estimates the luminance of the lights' summed emission with no more
+  // variance per sample than the mixture (computed when built, by quadrature
+  // over u of the hero estimator): broadband light such as D65 or A.
   WavelengthStrategy strategy() const { return strategy_; }
   // What was asked for (adaptive falls back to visible without usable emitters).
   WavelengthStrategy requested() const { return requested_; }
@@ -102,6 +104,7 @@ class WavelengthDistribution {
 
  private:
   struct Table;
+  bool in_use() const { return strategy_ == WavelengthStrategy::adaptive; }
   WavelengthStrategy strategy_ = WavelengthStrategy::visible;
   WavelengthStrategy requested_ = WavelengthStrategy::visible;
   std::shared_ptr<const Table> table_;

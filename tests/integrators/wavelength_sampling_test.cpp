@@ -99,6 +99,9 @@ void expect_converged(const char* what, const std::vector<Lamp>& lamps, Integrat
 
 TEST(WavelengthSampling, SodiumOverASteepFloorConverges) { expect_converged("sodium", {kSodium}); }
 
+// Measured (seed 3): 0.90 % at 4096 samples. Most of that is not the wavelengths' noise but next-event
+// estimation's choice of one lamp by radiant power (the laser's 26 %, which add nothing at the sodium
+// wavelengths): each lamp alone converges to 0.195 % (sodium) and 0.195 % (laser) at 4096 samples.
 TEST(WavelengthSampling, SodiumAndALaserInOneSceneConverge) { expect_converged("sodium + 532 nm laser", {kSodium, kLaser}); }
 
 // The photon integrator's passes share one set of wavelengths, drawn from the same distribution (pass_wavelengths).
@@ -106,15 +109,22 @@ TEST(WavelengthSampling, PhotonPassesConvergeToo) {
   expect_converged("sodium + 532 nm laser", {kSodium, kLaser}, IntegratorKind::photon);
 }
 
-// The variance per sample with the fixed lobe over that with the adaptive distribution, same seed and count. The
-// estimated ratio's own relative uncertainty is about sqrt((kurtosis - 1) / n) for each variance; the thresholds
-// below are the measured figures (README "Wavelength sampling") with a wide margin for that.
+// The variance per sample with the fixed lobe over that with the adaptive distribution, same seed and count.
+//
+// Sodium, measured (seed 3, 16384 samples): 6162 (7.62 % vs 0.097 % relative standard error). With the lobe only
+// ~90 of the 16384 samples have a wavelength in the line, so the lobe's variance estimate is itself uncertain by
+// ~1 / sqrt(90) = 11 %; 4 of those below the figure is 3450: asserted > 3000.
+//
+// D65: the adaptive distribution keeps the lobe for a broadband lamp (WavelengthDistribution::adapted compares the
+// two on the lamp's own luminance: relative variance per sample 0.0012 with the lobe, 0.0091 with the mixture), so
+// the ratio is 1: no loss. (The mixture itself, forced on this floor, measured 0.123: the floor's steep red step
+// happens to favour it, but a plain D65 image pixel loses 1.56x in variance, which is why the lobe is kept.)
 TEST(WavelengthSampling, VarianceRatioSodiumIsLarge) {
   const Measured v = measure({kSodium}, "visible", 16384), a = measure({kSodium}, "adaptive", 16384);
   const double ratio = v.variance() / a.variance();
   std::printf("sodium: variance visible / adaptive = %.4g (se %.3g %% vs %.3g %%)\n", ratio, 100.0 * v.se / v.mean,
               100.0 * a.se / a.mean);
-  EXPECT_GT(ratio, 300.0);
+  EXPECT_GT(ratio, 3000.0);
 }
 
 // Broadband light: no real loss. D65 point lamp over the same floor.
@@ -128,7 +138,9 @@ TEST(WavelengthSampling, VarianceRatioD65IsNoLoss) {
               ratio, a.mean, a.se, v.mean, v.se, exact);
   EXPECT_LT(std::abs(a.mean - exact), 4.0 * a.se);
   EXPECT_LT(std::abs(v.mean - exact), 4.0 * v.se);
-  EXPECT_LT(ratio, 1.05 + 0.05);
+  EXPECT_LT(ratio, 1.05);
+  const auto m = test::measure_scene_probes(floor_scene({d65}, "adaptive"), IntegratorKind::path, 2, 3, "floor.json");
+  EXPECT_EQ(m.scene->wavelengths().strategy(), WavelengthStrategy::visible);
 }
 
 }  // namespace

@@ -242,6 +242,19 @@ TEST(WavelengthDistribution, WithoutUsableEmittersItIsTheVisibleLobe) {
   EXPECT_NE(d.describe().find("adaptive asked for"), std::string::npos);
 }
 
+// Broadband lights keep the lobe, which estimates their luminance better (measured relative variance per sample of
+// D65's Y: 0.0012 with the lobe, 0.0091 with the mixture); lines and F11 get the mixture (F11: 1.25 vs 0.018).
+TEST(WavelengthDistribution, BroadbandLightKeepsTheLobe) {
+  for (const char* name : {"D65", "A"}) {
+    const auto d = WavelengthDistribution::adapted({{*cie_illuminant(name), 1.0, name}});
+    EXPECT_EQ(d.strategy(), WavelengthStrategy::visible) << name;
+    EXPECT_EQ(d.requested(), WavelengthStrategy::adaptive) << name;
+    EXPECT_NE(d.describe().find("estimates the lights' luminance better"), std::string::npos) << d.describe();
+    EXPECT_EQ(d.bins(), 0u);
+  }
+  for (const auto& d : {sodium(), laser(), f11()}) EXPECT_EQ(d.strategy(), WavelengthStrategy::adaptive) << d.describe();
+}
+
 TEST(WavelengthDistribution, FixedStrategiesAreTheOldOnes) {
   const auto v = WavelengthDistribution::visible(), u = WavelengthDistribution::uniform();
   for (double x : {0.0, 0.37, 0.99}) {
