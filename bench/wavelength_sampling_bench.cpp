@@ -4,6 +4,7 @@
 //     with the fixed visible lobe and with the scene-adapted distribution (same run, 2 threads);
 //   * BM_VarianceRatio/<case>: both strategies to the same 65536 samples: the variance per sample of visible over
 //     adaptive (> 1: adaptive is better), for seeds 3, 4 and 5 (ratio_seed*) to show the figure's own spread;
+//   * BM_QuadratureVarianceRatio: the same ratio for the floor's integrand rho V S by quadrature over u (no tracing);
 //   * BM_Sample<kind>: the cost of one SampledWavelengths draw (hero and 3 companions).
 //
 // Run: build/bench/candela_wavelength_sampling_bench --benchmark_counters_tabular=true
@@ -12,12 +13,15 @@
 
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "integrators/probe_runner.h"
 #include "scenes/scene_loader.h"
 #include "spectral/cie_illuminants.h"
+#include "spectral/cie_observer.h"
 #include "spectral/line_spectrum.h"
+#include "spectral/tabulated_spectrum.h"
 #include "spectral/wavelength_distribution.h"
 
 namespace candela::bench {
@@ -109,6 +113,41 @@ void BM_VarianceRatio(benchmark::State& state, const Case& c) {
   state.counters["rel_se_visible"] = rel_v;
   state.counters["rel_se_adaptive"] = rel_a;
 }
+
+// The same variance ratio without tracing: the relative variance per sample of the hero estimator of
+// integral(rho V S) for the floor (what the probe measures, direct light only), by quadrature over u (2^20 points).
+double quadrature_variance(const WavelengthDistribution& d, const Spectrum& f) {
+  constexpr int n = 1 << 20;
+  double s = 0, s2 = 0;
+  for (int k = 0; k < n; ++k) {
+    const SampledWavelengths w = d.sample((k + 0.5) / n);
+    double x = 0;
+    for (int i = 0; i < SampledWavelengths::kSize; ++i) x += f(w[i]) / w.pdf(i);
+    x /= SampledWavelengths::kSize;
+    s += x, s2 += x * x;
+  }
+  s /= n;
+  return (s2 / n - s * s) / (s * s);
+}
+
+void BM_QuadratureVarianceRatio(benchmark::State& state) {
+  const Spectrum rho = tabulated_spectrum({360, 580, 590, 830}, {0.1, 0.1, 0.8, 0.8});
+  const std::vector<std::pair<const char*, Spectrum>> lights = {
+      {"sodium", line_spectrum(589.3, 0.5)},  {"laser532", line_spectrum(532, 0.1)},
+      {"F11", *cie_illuminant("F11")},        {"white_led", line_spectrum(450, 20) * 0.35 + line_spectrum(560, 100)},
+      {"D65", *cie_illuminant("D65")},        {"A", *cie_illuminant("A")}};
+  for (auto _ : state) {
+    for (const auto& [name, s] : lights) {
+      const auto d = WavelengthDistribution::adapted({{s, 1.0, name}});
+      const Spectrum f = s * cie_y_bar() * rho;
+      const double v = quadrature_variance(WavelengthDistribution::visible(), f), a = quadrature_variance(d, f);
+      state.counters[std::string(name) + "_ratio"] = v / a;
+      std::printf("%-10s %-8s relative variance per sample: visible %.4g, adaptive %.4g, ratio %.4g\n", name,
+                  to_string(d.strategy()).c_str(), v, a, v / a);
+    }
+  }
+}
+BENCHMARK(BM_QuadratureVarianceRatio)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 WavelengthDistribution two_line_distribution() {
   return WavelengthDistribution::adapted(

@@ -54,12 +54,16 @@ TEST(WavelengthsCli, MeasureRecordsTheStrategyAndAdaptiveConverges) {
 TEST(WavelengthsCli, RenderWritesTheStrategyToTheExr) {
   const fs::path dir = scratch("render");
   const std::string cornell = std::string(CANDELA_SOURCE_DIR) + "/scenes/cornell-box.json";
-  const fs::path a = dir / "a.exr", u = dir / "u.exr";
-  ASSERT_EQ(test::run_candela("render " + cornell + " --resolution 4x4 --spp 2 -o " + a.string()).exit_code, 0);
-  ASSERT_EQ(test::run_candela("render " + cornell + " --resolution 4x4 --spp 2 --wavelengths uniform -o " + u.string()).exit_code, 0);
+  const fs::path a = dir / "a.exr", u = dir / "u.exr", c = dir / "c.exr";
+  ASSERT_EQ(test::run_candela("render " + kSodium + " --resolution 4x4 --spp 2 -o " + a.string()).exit_code, 0);
+  ASSERT_EQ(test::run_candela("render " + kSodium + " --resolution 4x4 --spp 2 --wavelengths uniform -o " + u.string()).exit_code, 0);
   EXPECT_EQ(read_exr_channels(a).attributes.at("candela.integrator.wavelengths"), "adaptive");
   EXPECT_EQ(read_exr_channels(a).attributes.at("candela.integrator.wavelengths_visible_share"), "0.2");
   EXPECT_EQ(read_exr_channels(u).attributes.at("candela.integrator.wavelengths"), "uniform");
+  // The Cornell box's broadband lamp: adaptive asked for, the lobe kept (it estimates the lamp's luminance better).
+  ASSERT_EQ(test::run_candela("render " + cornell + " --resolution 4x4 --spp 2 -o " + c.string()).exit_code, 0);
+  EXPECT_EQ(read_exr_channels(c).attributes.at("candela.integrator.wavelengths"),
+            "visible (adaptive asked for; `candela info` says why)");
 }
 
 TEST(WavelengthsCli, InfoDescribesTheDistribution) {
