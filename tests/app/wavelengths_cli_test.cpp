@@ -43,7 +43,9 @@ TEST(WavelengthsCli, MeasureRecordsTheStrategyAndAdaptiveConverges) {
     const auto j = read_json(json);
     const auto& p = j["run"]["integrator"]["parameters"];
     EXPECT_EQ(p["wavelengths"], *w ? w : "adaptive") << p.dump();
-    if (!*w) EXPECT_DOUBLE_EQ(p["wavelengths_visible_share"].get<double>(), 0.2);
+    if (!*w) {
+      EXPECT_DOUBLE_EQ(p["wavelengths_visible_share"].get<double>(), 0.2);
+    }
     const auto& probe = j["probes"][0];
     rel[i++] = probe["std_error"].get<double>() / probe["value"].get<double>();
   }
