@@ -291,6 +291,7 @@ int run(const ConvergeOptions& opt) {
   if (!opt.integrator.integrator.empty())
     throw std::invalid_argument("--integrator: converge compares several; name them with --integrators path,photon,sppm");
   SceneDescription d = load_scene_file(opt.scene);
+  apply_wavelength_option(opt.integrator, d);
   std::optional<ReferenceImage> ref;
   if (!opt.reference.empty()) {
     if (!d.camera) throw SceneError(d.file + ": camera: expected a camera to compare images with --reference");

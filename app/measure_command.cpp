@@ -223,7 +223,8 @@ int run(const MeasureOptions& opt, const StopSignals& signals) {
   if (part && opt.json.empty())
     throw std::invalid_argument("--part: expected --json FILE too (the part's moments, which `candela merge` reads, "
                                 "are written there)");
-  const SceneDescription d = load_scene_file(opt.scene);
+  SceneDescription d = load_scene_file(opt.scene);
+  apply_wavelength_option(opt.integrator, d);
   if (d.probes.empty()) throw SceneError(d.file + ": probes: expected at least one probe to measure");
   const auto scene = Scene::build(d);
   for (const auto& w : scene->warnings()) std::cerr << "candela measure: warning: " << w << "\n";

@@ -104,7 +104,6 @@ std::string render_part_settings(const Integrator& integrator, const RenderSetti
       {"resolution", std::to_string(width) + "x" + std::to_string(height)},
       {"spectral", spectral.empty() ? "none" : spectral},
       {"light_selection", light_selection},
-      {"wavelengths", std::to_string(static_cast<int>(settings.wavelengths))},
       {"max_depth", std::to_string(settings.tracer.max_depth)},
       {"roulette_threshold", nlohmann::json(settings.tracer.roulette_threshold).dump()},
       {"integrator", integrator.name()},

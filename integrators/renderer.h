@@ -45,7 +45,6 @@ struct RenderSettingsResolved {
   int first_sample = 0;
   PathTracerSettings tracer;
   std::uint64_t seed = 0;
-  WavelengthStrategy wavelengths = WavelengthStrategy::visible;
   int threads = 0;  // 0: all cores
 };
 

@@ -119,6 +119,16 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection se
   }
   s->sampler_ = LightSampler(s->lights_, selection);
   s->emission_sampler_ = LightSampler(s->lights_, LightSelection::power);
+  switch (d.render.wavelengths) {
+    case WavelengthStrategy::uniform: s->wavelengths_ = WavelengthDistribution::uniform(); break;
+    case WavelengthStrategy::visible: s->wavelengths_ = WavelengthDistribution::visible(); break;
+    case WavelengthStrategy::adaptive: {
+      std::vector<WavelengthEmitter> emitters;
+      for (const Light* l : s->lights_) emitters.push_back({l->emission_spectrum(), l->radiant_power(), l->describe()});
+      s->wavelengths_ = WavelengthDistribution::adapted(emitters);
+      break;
+    }
+  }
   s->warnings_.insert(s->warnings_.begin(), d.warnings.begin(), d.warnings.end());
   return s;
 }
