@@ -14,10 +14,16 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "" FORCE)
 
 option(CANDELA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CANDELA_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(CANDELA_FUZZ "Build the libFuzzer targets in fuzz/ (Clang only)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(CandelaDependencies)
 include(CandelaWarnings)
+include(CandelaSanitizers)
+if(CANDELA_FUZZ)
+  # Coverage instrumentation for libFuzzer in every library the targets link.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Every library includes its headers as "folder/name.h" from the repository root.
 function(candela_library name)
@@ -49,4 +55,7 @@ if(CANDELA_BUILD_TESTS)
 endif()
 if(CANDELA_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
+endif()
+if(CANDELA_FUZZ)
+  add_subdirectory(fuzz)
 endif()

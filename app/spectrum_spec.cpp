@@ -1,7 +1,6 @@
 #include "app/spectrum_spec.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -10,6 +9,7 @@
 #include "spectral/cie_illuminants.h"
 #include "spectral/cie_observer.h"
 #include "spectral/line_spectrum.h"
+#include "spectral/spectrum_csv.h"
 #include "spectral/tabulated_spectrum.h"
 
 namespace candela {
@@ -35,39 +35,6 @@ std::vector<std::string> split(const std::string& s, char sep) {
   while (std::getline(in, part, sep)) parts.push_back(part);
   if (!s.empty() && s.back() == sep) parts.emplace_back();
   return parts;
-}
-
-Spectrum read_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot open spectrum file '" + path + "'");
-  std::vector<double> nm, values;
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    for (char& c : line)
-      if (c == ',' || c == ';' || c == '\t') c = ' ';
-    std::istringstream fields(line);
-    std::string a, b, extra;
-    if (!(fields >> a)) continue;  // blank or comment
-    if (!(fields >> b) || (fields >> extra)) {
-      throw std::invalid_argument(path + ":" + std::to_string(line_no) + ": expected two columns (nm, value)");
-    }
-    try {
-      nm.push_back(parse_number(a, "wavelength"));
-      values.push_back(parse_number(b, "value"));
-    } catch (const std::invalid_argument& e) {
-      if (nm.empty() && values.empty() && line_no == 1) continue;  // a header line
-      throw std::invalid_argument(path + ":" + std::to_string(line_no) + ": " + e.what());
-    }
-  }
-  try {
-    return tabulated_spectrum(nm, values);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(path + ": " + e.what());
-  }
 }
 
 }  // namespace
@@ -107,7 +74,7 @@ SpectrumSpec parse_spectrum_spec(const std::string& text) {
     spec.spectrum = constant_spectrum(v);
   } else if (spec.kind == "file") {
     if (arg.empty()) throw std::invalid_argument("file: needs a path");
-    spec.spectrum = read_csv(arg);
+    spec.spectrum = read_spectrum_csv(arg);
   } else {
     throw std::invalid_argument("unknown spectrum kind '" + spec.kind +
                                 "' (expected blackbody, illuminant, line, constant or file)");

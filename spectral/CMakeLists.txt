@@ -12,6 +12,7 @@ candela_library(spectral
     sampled_wavelengths.cpp
     spectral_integration.cpp
     spectrum.cpp
+    spectrum_csv.cpp
     tabulated_spectrum.cpp
 )
 # rgb_to_spectrum.cpp is added when present (work in progress elsewhere).
