@@ -1,5 +1,6 @@
 #include "lights/eulumdat_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -61,6 +62,7 @@ class LineReader {
   }
   int line() const { return static_cast<int>(next_); }  // 1-based number of the line last read
   std::size_t next_index() const { return next_; }
+  std::size_t remaining() const { return lines_.size() - next_; }
 
  private:
   const std::vector<TextLine>& lines_;
@@ -86,6 +88,7 @@ class TokenReader {
   int line() const { return pos_ > 0 ? tokens_[pos_ - 1].line : eof_line_; }
   bool done() const { return pos_ >= tokens_.size(); }
   const TextToken& peek() const { return tokens_[pos_]; }
+  std::size_t remaining() const { return tokens_.size() - pos_; }
 
  private:
   std::vector<TextToken> tokens_;
@@ -178,6 +181,11 @@ EulumdatFile parse_eulumdat(std::string_view text, std::string file_name) {
   f.tilt = r.number("the tilt during measurement");
   const int sets = r.integer("the number of standard lamp sets n");
   if (sets < 1) fail(r.line(), "the number of standard lamp sets must be at least 1, found " + std::to_string(sets));
+  // Each lamp set takes 6 lines (26a-f) and 10 direct ratios follow: a count
+  // the file cannot hold is rejected before anything is allocated for it.
+  if (static_cast<std::size_t>(sets) > r.remaining() / 6)
+    fail(r.line(), "the number of standard lamp sets is " + std::to_string(sets) + ", but only " +
+                       std::to_string(r.remaining()) + " lines follow (each lamp set needs 6)");
   f.lamp_sets.resize(static_cast<std::size_t>(sets));
   const auto set_label = [&](const char* what, std::size_t k) {
     return std::string(what) + " of lamp set " + std::to_string(k + 1);
@@ -239,7 +247,10 @@ EulumdatFile parse_eulumdat(std::string_view text, std::string file_name) {
   const auto [mc1, mc2] = stored_planes(f.symmetry_indicator, mc);
   const int planes = mc2 - mc1 + 1;
   const std::size_t total = static_cast<std::size_t>(planes) * static_cast<std::size_t>(ng);
-  f.intensities.reserve(total);
+  // A count the file cannot back with values must not reserve gigabytes:
+  // reserve only what the remaining numbers can fill (the loop below then
+  // stops at the first missing value, naming it and its line).
+  f.intensities.reserve(std::min(total, t.remaining()));
   for (int p = 0; p < planes; ++p) {
     const double c = f.c_angles[static_cast<std::size_t>((mc1 - 1 + p) % mc)];
     for (int g = 0; g < ng; ++g) {

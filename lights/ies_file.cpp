@@ -60,6 +60,7 @@ class NumberReader {
   int line() const { return pos_ > 0 ? tokens_[pos_ - 1].line : eof_line_; }
   bool done() const { return pos_ >= tokens_.size(); }
   const TextToken& peek() const { return tokens_[pos_]; }
+  std::size_t remaining() const { return tokens_.size() - pos_; }
 
  private:
   int last_line() const { return tokens_.empty() ? eof_line_ : tokens_.back().line; }
@@ -270,7 +271,10 @@ IesFile parse_ies(std::string_view text, std::string file_name) {
   }
 
   const std::size_t total = static_cast<std::size_t>(nv) * static_cast<std::size_t>(nh);
-  f.candela.reserve(total);
+  // A count the file cannot back with values must not reserve gigabytes:
+  // reserve only what the remaining numbers can fill (the loop below then
+  // stops at the first missing value, naming it and its line).
+  f.candela.reserve(std::min(total, r.remaining()));
   for (int h = 0; h < nh; ++h) {
     for (int v = 0; v < nv; ++v) {
       const double cd = r.number([&] {

@@ -11,6 +11,9 @@
 namespace candela {
 namespace {
 
+// 2^24 elements: 512 MiB of values at most (VEC4 of doubles).
+constexpr std::size_t kMaxElementsWithoutBufferView = std::size_t(1) << 24;
+
 std::string at(const char* array, std::size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
 
 template <class T>
@@ -178,8 +181,14 @@ GltfAccessorValues read_gltf_accessor(const tinygltf::Model& model, int index, i
   const std::size_t n = result.components;
   const auto component_size = static_cast<std::size_t>(component_size_int);
   const std::size_t element = n * component_size;
-  result.values.assign(a.count * n, 0.0);
-  if (a.bufferView >= 0) {  // else zeros (glTF 2.0 section 3.6.2.3)
+  if (a.bufferView < 0) {  // zeros (glTF 2.0 section 3.6.2.3), then any sparse values
+    // No data in the file stands behind such an accessor, so its count alone
+    // would decide the allocation: a malformed count must not take gigabytes.
+    if (a.count > kMaxElementsWithoutBufferView)
+      base.fail("count " + std::to_string(a.count) + " is too large for an accessor without a bufferView (at most " +
+                std::to_string(kMaxElementsWithoutBufferView) + " elements)");
+    result.values.assign(a.count * n, 0.0);
+  } else {
     std::size_t stride = element;
     if (use == GltfAccessorUse::indices) {
       stride = base.packed_stride(a.bufferView, element, "indices");
@@ -196,6 +205,7 @@ GltfAccessorValues read_gltf_accessor(const tinygltf::Model& model, int index, i
     }
     const unsigned char* data =
         base.locate(a.bufferView, a.byteOffset, a.count, element, stride, std::to_string(a.count) + " elements");
+    result.values.assign(a.count * n, 0.0);  // after locate(): the buffer holds every element
     for (std::size_t e = 0; e < a.count; ++e)
       for (std::size_t c = 0; c < n; ++c)
         result.values[e * n + c] = component(data + e * stride + c * component_size, a.componentType, a.normalized);

@@ -263,6 +263,26 @@ SceneDescription parse_scene(const std::string& text, const std::string& file) {
     }
     throw SceneError(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": JSON syntax error: " +
                      std::string(e.what()).substr(std::string(e.what()).find(':') + 2));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond the range of a double (1e400): nlohmann reports it
+    // without a position, but names the literal, which is found in the text.
+    const std::string what = e.what();
+    const auto open = what.find('\''), close = what.rfind('\'');
+    std::string where;
+    if (open != std::string::npos && close > open) {
+      const std::string literal = what.substr(open + 1, close - open - 1);
+      if (const auto at = text.find(literal); !literal.empty() && at != std::string::npos) {
+        std::size_t line = 1, col = 1;
+        for (std::size_t i = 0; i < at; ++i) {
+          if (text[i] == '\n') ++line, col = 1;
+          else ++col;
+        }
+        where = ":" + std::to_string(line) + ":" + std::to_string(col);
+      }
+      throw SceneError(file + where + ": expected a number within the range of a double (about 1.8e308), got " +
+                       literal);
+    }
+    throw SceneError(file + ": JSON number out of range: " + what);
   }
   SceneDescription scene;
   scene.file = file;
