@@ -1,5 +1,7 @@
-// Malformed scene text found by fuzzing the scene loader (fuzz/scene_loader_fuzz.cpp):
-// each must give a SceneError naming the file and where, never another exception.
+// Malformed scene text found while writing the scene loader's fuzz target (by
+// reading the code; fuzz/scene_loader_fuzz reproduces it as an uncaught
+// exception): each must give a SceneError naming the file and where, never
+// another exception.
 
 #include <gtest/gtest.h>
 
