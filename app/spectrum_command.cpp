@@ -26,15 +26,18 @@ struct SpectrumOptions {
 };
 
 nlohmann::json facts(const SpectrumSpec& spec, const SpectrumOptions& opt) {
-  const Chromaticity xy = chromaticity(spectrum_to_xyz(spec.spectrum));
-  const CctResult cct = correlated_colour_temperature(xy);
+  const Xyz xyz = spectrum_to_xyz(spec.spectrum);
+  // No visible radiation (X + Y + Z = 0, e.g. a line outside 360-830 nm): the chromaticity is undefined, not (0, 0).
+  const bool has_colour = xyz.x + xyz.y + xyz.z > 0.0;
+  const Chromaticity xy = chromaticity(xyz);
+  const CctResult cct = has_colour ? correlated_colour_temperature(xy) : CctResult{};
   const double efficacy = spec.kelvin ? blackbody_luminous_efficacy(*spec.kelvin).value
                                       : luminous_efficacy(spec.spectrum, spec.domain_lo, spec.domain_hi).value;
   nlohmann::json j;
   j["spectrum"] = opt.spec;
   j["description"] = spec.spectrum.describe();
-  j["x"] = xy.x;
-  j["y"] = xy.y;
+  j["x"] = has_colour ? nlohmann::json(xy.x) : nlohmann::json(nullptr);
+  j["y"] = has_colour ? nlohmann::json(xy.y) : nlohmann::json(nullptr);
   j["cct_K"] = cct.valid ? nlohmann::json(cct.kelvin) : nlohmann::json(nullptr);
   j["duv"] = cct.valid ? nlohmann::json(cct.duv) : nlohmann::json(nullptr);
   j["efficacy_lm_per_W"] = efficacy;
@@ -53,8 +56,11 @@ nlohmann::json facts(const SpectrumSpec& spec, const SpectrumOptions& opt) {
 void print_text(const nlohmann::json& j) {
   std::cout << std::setprecision(6);
   std::cout << "spectrum            " << j["description"].get<std::string>() << "\n";
-  std::cout << "chromaticity x, y   " << std::fixed << std::setprecision(5) << j["x"].get<double>() << ", "
-            << j["y"].get<double>() << "\n";
+  if (j["x"].is_null())
+    std::cout << "chromaticity x, y   undefined (no radiation within the CIE 1931 colour-matching functions' range)\n";
+  else
+    std::cout << "chromaticity x, y   " << std::fixed << std::setprecision(5) << j["x"].get<double>() << ", "
+              << j["y"].get<double>() << "\n";
   if (j["cct_K"].is_null()) {
     std::cout << "CCT                 n/a (farther than Duv 0.05 from the Planckian locus, or outside 500 K - 1e6 K)\n";
   } else {

@@ -81,3 +81,26 @@ TEST(SpectrumCommand, BadSpecsExitWith2AndOneLine) {
 
 }  // namespace
 }  // namespace candela
+
+namespace candela {
+namespace {
+
+// A spectrum with no radiation inside the colour-matching functions' range has no chromaticity: it is reported
+// as undefined (null in JSON), never as (0, 0), while its efficacy is exactly 0.
+TEST(SpectrumCommand, InvisibleSpectrumHasUndefinedChromaticity) {
+  for (const char* spec : {"line:300", "line:1e30"}) {
+    const auto j = json_of(spec);
+    EXPECT_TRUE(j["x"].is_null()) << spec << ": " << j.dump();
+    EXPECT_TRUE(j["y"].is_null()) << spec;
+    EXPECT_TRUE(j["cct_K"].is_null()) << spec;
+    EXPECT_EQ(j["efficacy_lm_per_W"].get<double>(), 0.0) << spec;
+    const auto text = run_candela(std::string("spectrum ") + spec);
+    EXPECT_EQ(text.exit_code, 0);
+    EXPECT_NE(text.out.find("chromaticity x, y   undefined"), std::string::npos) << text.out;
+  }
+  // A visible line keeps its chromaticity.
+  EXPECT_FALSE(json_of("line:555")["x"].is_null());
+}
+
+}  // namespace
+}  // namespace candela
