@@ -204,8 +204,15 @@ ExrMergeResult merge_exr_parts(const std::vector<std::filesystem::path>& files, 
       se[i] = n[i] >= 2 ? static_cast<float>(std::sqrt(m2[i] / (n[i] * (n[i] - 1.0)))) : 0.0f;
   }
 
-  // The header: the first part's, with the merge's own record in place of the part's.
-  Imf::Header header = first.header;
+  // The header: the first part's attributes, with the merge's own record in place of the part's. Copied one by
+  // one rather than erased: OpenEXR 3.1's Header::erase drops the attribute without deleting it (a leak that
+  // LeakSanitizer reports).
+  Imf::Header header;
+  for (auto it = first.header.begin(); it != first.header.end(); ++it) {
+    const std::string name = it.name();
+    if (name == "candela.part" || name == "candela.part.sampleRange") continue;
+    header.insert(name, it.attribute());
+  }
   double seconds = 0.0;
   std::uint64_t non_finite = 0, requested = 0;
   std::string file_list;
@@ -221,7 +228,6 @@ ExrMergeResult merge_exr_parts(const std::vector<std::filesystem::path>& files, 
   }
   result.min_samples = pixels ? *std::min_element(samples.begin(), samples.end()) : 0;
   for (auto s : samples) result.total_samples += s;
-  for (const char* key : {"candela.part", "candela.part.sampleRange"}) header.erase(key);
   header.insert(kSamplesPerPixelKey, Imf::IntAttribute(static_cast<int>(std::min<std::uint64_t>(
                                          result.min_samples, std::numeric_limits<int>::max()))));
   header.insert(kRenderTimeSecondsKey, Imf::DoubleAttribute(seconds));
