@@ -310,6 +310,12 @@ ChildPeak render_in_child(int passes) {
 }
 
 TEST(SppmMemory, TenTimesThePassesSamePeakMemory) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // AddressSanitizer keeps freed blocks in its quarantine (and both keep shadow memory), so a process's peak RSS
+  // grows with every pass's freed buffers whatever the program does; the figure says nothing about Candela's own
+  // memory. The Release suite (scripts/test) asserts this test.
+  GTEST_SKIP() << "peak RSS under a sanitizer measures its quarantine and shadow memory; asserted in the Release suite";
+#endif
   constexpr int kPasses = 3;
   const ChildPeak few = render_in_child(kPasses), many = render_in_child(10 * kPasses);
   ASSERT_TRUE(WIFEXITED(few.status) && WEXITSTATUS(few.status) == 0) << few.status;
