@@ -256,6 +256,44 @@ TEST(StopSignalsDeathTest, ASecondSignalWaitsForTheFileBeingWritten) {
   EXPECT_FALSE(fs::exists(dir / "after.txt"));
 }
 
+// Parts of a split run stopped by SIGTERM (a scheduler's time limit) keep what they computed and merge with the
+// samples they really have: the merged pixel is the count-weighted mean of the parts' pixels.
+TEST(StopSignals, SigtermStoppedPartsMergeWithTheirTrueWeights) {
+  const fs::path dir = scratch("parts");
+  std::ofstream(dir / "scene.json") << kScene;
+  std::vector<fs::path> parts;
+  for (int k = 0; k < 2; ++k) {
+    const fs::path exr = dir / ("part" + std::to_string(k) + ".exr");
+    const fs::path child_dir = dir / ("child" + std::to_string(k));
+    fs::create_directories(child_dir);
+    Child child(child_dir, {"render", (dir / "scene.json").string(), "--spp", "16777216", "--seed", "4", "--part",
+                            std::to_string(k) + "/2", "-o", exr.string()});
+    ASSERT_TRUE(child.wait_for("candela render: integrator", 30s)) << child.err();
+    std::this_thread::sleep_for(std::chrono::milliseconds(200 + 200 * k));  // different amounts of work
+    child.signal(SIGTERM);
+    ASSERT_EQ(child.exit_code(30s), 143) << child.err();
+    parts.push_back(exr);
+  }
+  std::vector<ExrChannels> p;
+  for (const auto& f : parts) p.push_back(read_exr_channels(f));
+  for (const auto& part : p) EXPECT_EQ(part.attributes.at("candela.stoppedEarly"), "true");
+  const fs::path merged = dir / "merged.exr";
+  const auto r = test::run_candela("merge " + parts[0].string() + " " + parts[1].string() + " -o " + merged.string(), true);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const ExrChannels m = read_exr_channels(merged);
+  EXPECT_EQ(m.attributes.at("candela.merge.stoppedEarlyParts"), "0,1");
+  const auto& y = m.channels.at("Y");
+  ASSERT_EQ(y.size(), 32u * 32u);
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    const double n0 = p[0].channels.at("samples")[i], n1 = p[1].channels.at("samples")[i];
+    ASSERT_GE(n0, 1.0);
+    ASSERT_GE(n1, 1.0);
+    ASSERT_EQ(m.channels.at("samples")[i], n0 + n1) << i;
+    const double expected = (n0 * p[0].channels.at("Y")[i] + n1 * p[1].channels.at("Y")[i]) / (n0 + n1);
+    ASSERT_NEAR(y[i], expected, 2e-6 * std::abs(expected) + 1e-30) << i;
+  }
+}
+
 TEST(StopSignals, HelpStatesTheExitCodes) {
   for (const char* command : {"--help", "render --help", "measure --help"}) {
     SCOPED_TRACE(command);
