@@ -235,9 +235,7 @@ ProbeRun PhotonIntegrator::measure(const std::vector<ProbeDescription>& probes, 
   const auto limit = thread_limit(settings.threads);
   ProbeRun run;
   const std::vector<ProbePoint> points = enumerate_probe_points(probes, run);
-  std::vector<char> surface(points.size(), 0);
-  for (std::size_t k = 0; k < points.size(); ++k)
-    surface[k] = !points[k].luminance && probe_on_surface(scene_, points[k].position, points[k].normal);
+  const std::vector<char> surface = surface_probe_flags(scene_, points);
   if (caustic_map_)
     for (std::size_t k = 0; k < points.size(); ++k)
       if (!points[k].luminance && !surface[k]) {

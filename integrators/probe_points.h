@@ -25,6 +25,9 @@ struct ProbePoint {
 // illuminance probe there measures the light arriving at that surface).
 bool probe_on_surface(const Scene& scene, const glm::vec3& p, const glm::vec3& n);
 
+// For each point: 1 if it is an illuminance probe on a surface (probe_on_surface), else 0.
+std::vector<char> surface_probe_flags(const Scene& scene, const std::vector<ProbePoint>& points);
+
 // The points, and run.probes laid out to receive their results.
 std::vector<ProbePoint> enumerate_probe_points(const std::vector<ProbeDescription>& probes, ProbeRun& run);
 

@@ -21,6 +21,13 @@ bool probe_on_surface(const Scene& scene, const glm::vec3& p, const glm::vec3& n
   return hit && std::abs(glm::dot(hit->geometric_normal, n)) > 0.99f;
 }
 
+std::vector<char> surface_probe_flags(const Scene& scene, const std::vector<ProbePoint>& points) {
+  std::vector<char> surface(points.size(), 0);
+  for (std::size_t k = 0; k < points.size(); ++k)
+    surface[k] = !points[k].luminance && probe_on_surface(scene, points[k].position, points[k].normal);
+  return surface;
+}
+
 std::vector<ProbePoint> enumerate_probe_points(const std::vector<ProbeDescription>& probes, ProbeRun& run) {
   std::vector<ProbePoint> points;
   for (std::size_t i = 0; i < probes.size(); ++i) {

@@ -329,9 +329,7 @@ ProbeRun SppmIntegrator::measure(const std::vector<ProbeDescription>& probes, co
   const auto limit = thread_limit(settings.threads);
   ProbeRun run;
   const std::vector<ProbePoint> points = enumerate_probe_points(probes, run);
-  std::vector<char> surface(points.size(), 0);
-  for (std::size_t k = 0; k < points.size(); ++k)
-    surface[k] = !points[k].luminance && probe_on_surface(scene_, points[k].position, points[k].normal);
+  const std::vector<char> surface = surface_probe_flags(scene_, points);
   const int m = std::max(1, settings_.probe_samples);
   const std::uint64_t photons = settings_.photons ? settings_.photons : 100'000;
   VisiblePointGrid grid;
