@@ -4,6 +4,7 @@
 //
 //   build/bench/candela_equal_error_bench [--size 128] [--spp 4,16,64,256] [--threads 2]
 //                                         [--reference-spp 16384] [--data bench/data] [--seeds 1]
+//                                         [--budgets 4,16,64] (--spp none: budget rows only)
 //
 // The reference of each scene is read from DATA/<scene>-depth5-<W>x<H>.exr; when
 // that file is missing it is rendered here (the independent-lattice sampler,
@@ -15,11 +16,15 @@
 //
 // Each row renders the image once per seed (seeds 1..--seeds) and reports the
 // mean relMSE and the mean process CPU seconds of the render (all threads).
+// --budgets adds rows at fixed CPU budgets (seconds, all threads): each
+// sampler gets the spp that spends the budget, and the rows compare
+// relMSE x CPU seconds at equal cost.
 // relMSE is `candela converge`'s: sum_p [(Y_p - Yref_p)^2 - s_p^2] / sum_p Yref_p^2,
 // dominated by the brightest pixels (on the Cornell box, the lamp and its
 // edges). pixel_relMSE weighs every pixel alike:
 // mean_p [(Y_p - Yref_p)^2 - s_p^2] / (Yref_p^2 + (0.01 mean Yref)^2).
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -45,13 +50,19 @@ struct Options {
   int threads = 2;
   int reference_spp = 16384;
   int seeds = 1;
+  std::vector<double> budgets;  // CPU seconds; empty: the --spp rows only
   std::filesystem::path data = std::filesystem::path(CANDELA_SOURCE_DIR) / "bench" / "data";
 };
 
-std::vector<int> parse_list(const std::string& text) {
-  std::vector<int> out;
+template <typename T>
+std::vector<T> parse_list(const std::string& text) {
+  std::vector<T> out;
   std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) out.push_back(std::stoi(item));
+  for (std::string item; std::getline(in, item, ',');) {
+    const double v = std::stod(item);
+    if (!(v > 0.0)) throw std::invalid_argument("expected positive values in " + text);
+    out.push_back(static_cast<T>(v));
+  }
   return out;
 }
 
@@ -64,11 +75,12 @@ Options parse(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--size") o.size = std::stoi(value());
-    else if (a == "--spp") o.spp = parse_list(value());
+    else if (a == "--spp") o.spp = value() == "none" ? std::vector<int>{} : parse_list<int>(argv[i]);
     else if (a == "--threads") o.threads = std::stoi(value());
     else if (a == "--reference-spp") o.reference_spp = std::stoi(value());
     else if (a == "--seeds") o.seeds = std::stoi(value());
     else if (a == "--data") o.data = value();
+    else if (a == "--budgets") o.budgets = parse_list<double>(value());
     else throw std::invalid_argument("unknown option " + a);
   }
   return o;
@@ -171,6 +183,27 @@ int run(const Options& o) {
     for (std::size_t i = 0; i < o.spp.size(); ++i)
       std::printf("%-12s owen-sobol / independent-lattice at %d spp: relMSE %.3f, pixel_relMSE %.3f\n", name.c_str(),
                   o.spp[i], per_sample[1][i] / per_sample[0][i], per_sample_pixel[1][i] / per_sample_pixel[0][i]);
+    // Fixed CPU budgets: each sampler's CPU seconds per sample per pixel, measured on a 4-spp render
+    // (seed 999, not one of the rows' seeds), sets the spp that spends the budget.
+    for (const double budget : o.budgets) {
+      double efficiency[2] = {0.0, 0.0};
+      for (const SamplerKind kind : {SamplerKind::independent_lattice, SamplerKind::owen_sobol}) {
+        const double per_spp = render(s, kind, 4, 999, o.threads).cpu_s / 4.0;
+        const int spp = std::max(1, static_cast<int>(budget / per_spp + 0.5));
+        double rel = 0.0, cpu = 0.0;
+        for (int seed = 1; seed <= o.seeds; ++seed) {
+          const Rendered r = render(s, kind, spp, static_cast<std::uint64_t>(seed), o.threads);
+          rel += reference_image_error(r.film.to_image(), ref).rel_mse / o.seeds;
+          cpu += r.cpu_s / o.seeds;
+        }
+        efficiency[kind == SamplerKind::owen_sobol] = rel * cpu;
+        std::printf("%-12s %-20s budget %.1f CPU s: %d spp, %.2f CPU s, relMSE %.5g, relMSE*cpu_s %.5g\n",
+                    name.c_str(), to_string(kind).c_str(), budget, spp, cpu, rel, rel * cpu);
+        std::fflush(stdout);
+      }
+      std::printf("%-12s budget %.1f CPU s: owen-sobol / independent-lattice relMSE*cpu_s %.3f\n", name.c_str(),
+                  budget, efficiency[1] / efficiency[0]);
+    }
   }
   return 0;
 }

@@ -68,7 +68,8 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
     if (depth >= settings_.max_depth || !binding.bsdf) break;
 
     HitBsdf hit_bsdf;
-    const Bsdf& bsdf = *bsdf_at(binding, *hit, lambda, hit_bsdf);
+    // A plain Lambert's reflectance is looked up once for this vertex's eval and sample (same values).
+    const Bsdf& bsdf = binding.lambert ? lambert_at(binding, lambda, hit_bsdf) : *bsdf_at(binding, *hit, lambda, hit_bsdf);
     const Frame frame = shading_frame(*hit);
     const glm::vec3 wo = frame.to_local(-ray.direction);
     const LightSampleContext ctx{hit->position, hit->geometric_normal};  // for the MIS weight of the next emitter hit
@@ -79,7 +80,8 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
                                         DirectLightWeighting::mis, counts, observer);
 
     // BSDF sampling for the next vertex.
-    const float u_lobe = stream.next_1d();
+    // Lambert has one lobe and ignores u_lobe: its dimension is skipped, not computed (the same later samples).
+    const float u_lobe = binding.lambert ? (stream.skip_1d(), 0.0f) : stream.next_1d();
     const glm::vec2 u_dir = stream.next_2d();
     const auto bs = bsdf.sample(wo, u_lobe, u_dir, lambda);
     if (!bs || !(bs->pdf > 0.0f)) break;

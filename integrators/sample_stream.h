@@ -70,6 +70,8 @@ class SampleStream {
     }
     return to_unit_float(mix64(key_ ^ (0x632be59bd9b4e019ULL * dimension_)));
   }
+  // Moves past the next 1-D value without computing it, as next_1d() would (for a value that would be ignored).
+  void skip_1d() { ++dimension_; }
   glm::vec2 next_2d() {
     if (sobol_) return sobol_2d(++dimension_);
     const float a = next_1d();

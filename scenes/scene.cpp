@@ -58,12 +58,14 @@ std::unique_ptr<Scene> Scene::build(const SceneDescription& d, LightSelection se
       const auto& m = d.materials.at(shape.material);
       s->materials_.push_back(m);
       b.bsdf = m.get();
+      b.lambert = dynamic_cast<const Lambert*>(m.get());
       s->has_specular_ = s->has_specular_ || m->is_specular();
       s->has_dispersion_ = s->has_dispersion_ || m->is_dispersive();
     }
     if (shape.textured_material) {
       s->textured_materials_.push_back(shape.textured_material);
       b.textured = shape.textured_material.get();
+      b.lambert = nullptr;
       s->has_specular_ = s->has_specular_ || shape.textured_material->may_be_specular();
     }
     if (shape.emission_texture) {

@@ -10,6 +10,8 @@
 
 #include "geometry/geometry_scene.h"
 #include "lights/area_light.h"
+#include "materials/lambert.h"
+#include "materials/sampled_lambert.h"
 #include "lights/infinite_light.h"
 #include "lights/light_sampler.h"
 #include "lights/point_light.h"
@@ -24,6 +26,9 @@ struct ShapeBinding {
   // Set for glTF textured materials: the BSDF varies over the surface (see bsdf_at below); bsdf is then the
   // untextured fallback (the material's factors alone).
   const TexturedMaterial* textured = nullptr;
+  // Set when bsdf is a plain (untextured) Lambert: an integrator that evaluates and samples the BSDF at one
+  // vertex with the same wavelengths can look its reflectance up once (lambert_at below).
+  const Lambert* lambert = nullptr;
 };
 
 // The BSDF at a hit: the shape's own, or for a textured material the one at the hit's texture coordinates,
@@ -33,6 +38,15 @@ inline const Bsdf* bsdf_at(const ShapeBinding& binding, SurfaceHit& hit, const S
                            HitBsdf& storage) {
   if (!binding.textured) return binding.bsdf;
   return &binding.textured->at(hit, lambda, storage);
+}
+
+// The shape's Lambert with its reflectance looked up once for the wavelengths lambda, built in storage (which
+// must outlive it); the same values as binding.lambert's eval and sample give for these wavelengths. For a
+// vertex whose BSDF is evaluated (next-event estimation) and sampled (the next direction) with one set of
+// wavelengths, this saves one spectrum lookup. Not for a BSDF kept beyond the vertex or evaluated at other
+// wavelengths (a photon's). Needs binding.lambert.
+inline const Bsdf& lambert_at(const ShapeBinding& binding, const SampledWavelengths& lambda, HitBsdf& storage) {
+  return storage.bsdf.emplace<SampledLambert>(binding.lambert->reflectance(lambda));
 }
 
 class Scene {

@@ -58,14 +58,12 @@ class DenseSpectrum {
 #if defined(__SSE2__)
     static_assert(SampledSpectrum::kSize % 2 == 0);
     const __m128d lo = _mm_set1_pd(lo_), hi = _mm_set1_pd(hi_), inv_step = _mm_set1_pd(inv_step_);
-    const __m128d range_lo = _mm_set1_pd(kLambdaMin), range_hi = _mm_set1_pd(kLambdaMax);
-    int outside_lanes = 0, in_range_lanes = 0;
+    int outside_lanes = 0;
     for (int k = 0; k < SampledSpectrum::kSize; k += 2) {
       const __m128d nm = _mm_set_pd(lambda[k + 1], lambda[k]);
       const __m128d x = _mm_min_pd(_mm_max_pd(nm, lo), hi);  // clamped; NaN -> lo_
       const __m128d inside = _mm_cmpeq_pd(x, nm);
       outside_lanes |= (~_mm_movemask_pd(inside) & 3) << k;
-      in_range_lanes |= _mm_movemask_pd(_mm_and_pd(_mm_cmpge_pd(nm, range_lo), _mm_cmple_pd(nm, range_hi))) << k;
       const __m128d u = _mm_mul_pd(_mm_sub_pd(x, lo), inv_step);
       const __m128i i = _mm_cvttpd_epi32(u);
       const __m128d t = _mm_sub_pd(u, _mm_cvtepi32_pd(i));
@@ -79,10 +77,13 @@ class DenseSpectrum {
       s[k] = _mm_cvtss_f32(f);
       s[k + 1] = _mm_cvtss_f32(_mm_shuffle_ps(f, f, 1));
     }
-    // Outside the table: zero where verified, else (rarely) exact.
-    int exact_lanes = outside_lanes & ~(zero_outside_ ? in_range_lanes : 0);
-    for (int k = 0; exact_lanes != 0; ++k, exact_lanes >>= 1)
-      if (exact_lanes & 1) s[k] = static_cast<float>(outside(lambda[k]));
+    // Outside the table (rare): zero where verified (in the transported range of a spectrum that vanishes
+    // there), else exact.
+    for (int k = 0; outside_lanes != 0; ++k, outside_lanes >>= 1) {
+      if (!(outside_lanes & 1)) continue;
+      const double nm = lambda[k];
+      if (!(zero_outside_ && nm >= kLambdaMin && nm <= kLambdaMax)) s[k] = static_cast<float>(outside(nm));
+    }
 #else
     for (int k = 0; k < SampledSpectrum::kSize; ++k) s[k] = static_cast<float>((*this)(lambda[k]));
 #endif
