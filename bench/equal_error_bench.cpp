@@ -5,6 +5,7 @@
 //   build/bench/candela_equal_error_bench [--size 128] [--spp 4,16,64,256] [--threads 2]
 //                                         [--reference-spp 16384] [--data bench/data] [--seeds 1]
 //                                         [--budgets 4,16,64] (--spp none: budget rows only)
+//                                         [--repeat 1] (renders per row; the least CPU time is kept)
 //
 // The reference of each scene is read from DATA/<scene>-depth5-<W>x<H>.exr; when
 // that file is missing it is rendered here (the independent-lattice sampler,
@@ -50,6 +51,7 @@ struct Options {
   int threads = 2;
   int reference_spp = 16384;
   int seeds = 1;
+  int repeat = 1;  // renders per row and seed; the least CPU time is reported (a shared machine's noise only adds)
   std::vector<double> budgets;  // CPU seconds; empty: the --spp rows only
   std::filesystem::path data = std::filesystem::path(CANDELA_SOURCE_DIR) / "bench" / "data";
 };
@@ -81,6 +83,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--seeds") o.seeds = std::stoi(value());
     else if (a == "--data") o.data = value();
     else if (a == "--budgets") o.budgets = parse_list<double>(value());
+    else if (a == "--repeat") o.repeat = std::max(1, std::stoi(value()));
     else throw std::invalid_argument("unknown option " + a);
   }
   return o;
@@ -110,7 +113,7 @@ struct Rendered {
   double cpu_s;
 };
 
-Rendered render(const Setup& s, SamplerKind sampler, int spp, std::uint64_t seed, int threads) {
+Rendered render_once(const Setup& s, SamplerKind sampler, int spp, std::uint64_t seed, int threads) {
   const auto& c = *s.description.camera;
   Film film(c.width, c.height);
   RenderSettingsResolved settings;
@@ -122,6 +125,17 @@ Rendered render(const Setup& s, SamplerKind sampler, int spp, std::uint64_t seed
   const double t0 = bench::process_cpu_seconds();
   render_image(*s.scene, s.camera, settings, film, {});
   return {std::move(film), bench::process_cpu_seconds() - t0};
+}
+
+// The same render `repeat` times (bit-identical images: the sampler is deterministic), keeping the least CPU time.
+int g_repeat = 1;
+Rendered render(const Setup& s, SamplerKind sampler, int spp, std::uint64_t seed, int threads) {
+  Rendered best = render_once(s, sampler, spp, seed, threads);
+  for (int r = 1; r < g_repeat; ++r) {
+    Rendered again = render_once(s, sampler, spp, seed, threads);
+    best.cpu_s = std::min(best.cpu_s, again.cpu_s);
+  }
+  return best;
 }
 
 // The per-pixel relative MSE (see the top of the file), noise-corrected as reference_image_error does.
@@ -157,12 +171,13 @@ ReferenceImage reference(const Setup& s, const Options& o) {
 }
 
 int run(const Options& o) {
+  g_repeat = o.repeat;
   std::printf("%-12s %-20s %5s %9s %12s %12s %12s %14s %14s\n", "scene", "sampler", "spp", "cpu_s", "relMSE",
               "relMSE*spp", "relMSE*cpu_s", "pixel_relMSE", "pix*spp");
   for (const std::string name : {"cornell-box", "materials"}) {
     const Setup s = setup(name, o.size);
     const ReferenceImage ref = reference(s, o);
-    std::vector<double> per_sample[2], per_sample_pixel[2];
+    std::vector<double> per_sample[2], per_sample_pixel[2], cpu_of[2];
     for (const SamplerKind kind : {SamplerKind::independent_lattice, SamplerKind::owen_sobol}) {
       for (const int spp : o.spp) {
         double rel = 0.0, cpu = 0.0, pixel = 0.0;
@@ -175,34 +190,41 @@ int run(const Options& o) {
         }
         per_sample[kind == SamplerKind::owen_sobol].push_back(rel * spp);
         per_sample_pixel[kind == SamplerKind::owen_sobol].push_back(pixel * spp);
+        cpu_of[kind == SamplerKind::owen_sobol].push_back(cpu);
         std::printf("%-12s %-20s %5d %9.3f %12.5g %12.5g %12.5g %14.5g %14.5g\n", name.c_str(), to_string(kind).c_str(),
                     spp, cpu, rel, rel * spp, rel * cpu, pixel, pixel * spp);
         std::fflush(stdout);
       }
     }
     for (std::size_t i = 0; i < o.spp.size(); ++i)
-      std::printf("%-12s owen-sobol / independent-lattice at %d spp: relMSE %.3f, pixel_relMSE %.3f\n", name.c_str(),
-                  o.spp[i], per_sample[1][i] / per_sample[0][i], per_sample_pixel[1][i] / per_sample_pixel[0][i]);
+      std::printf("%-12s owen-sobol / independent-lattice at %d spp: relMSE %.3f, pixel_relMSE %.3f, CPU s %.3f\n",
+                  name.c_str(), o.spp[i], per_sample[1][i] / per_sample[0][i],
+                  per_sample_pixel[1][i] / per_sample_pixel[0][i], cpu_of[1][i] / cpu_of[0][i]);
     // Fixed CPU budgets: each sampler's CPU seconds per sample per pixel, measured on a 4-spp render
     // (seed 999, not one of the rows' seeds), sets the spp that spends the budget.
     for (const double budget : o.budgets) {
-      double efficiency[2] = {0.0, 0.0};
+      double efficiency[2] = {0.0, 0.0}, pixel_efficiency[2] = {0.0, 0.0};
       for (const SamplerKind kind : {SamplerKind::independent_lattice, SamplerKind::owen_sobol}) {
         const double per_spp = render(s, kind, 4, 999, o.threads).cpu_s / 4.0;
         const int spp = std::max(1, static_cast<int>(budget / per_spp + 0.5));
-        double rel = 0.0, cpu = 0.0;
+        double rel = 0.0, pixel = 0.0, cpu = 0.0;
         for (int seed = 1; seed <= o.seeds; ++seed) {
           const Rendered r = render(s, kind, spp, static_cast<std::uint64_t>(seed), o.threads);
-          rel += reference_image_error(r.film.to_image(), ref).rel_mse / o.seeds;
+          const XyzImage image = r.film.to_image();
+          rel += reference_image_error(image, ref).rel_mse / o.seeds;
+          pixel += pixel_rel_mse(image, ref) / o.seeds;
           cpu += r.cpu_s / o.seeds;
         }
         efficiency[kind == SamplerKind::owen_sobol] = rel * cpu;
-        std::printf("%-12s %-20s budget %.1f CPU s: %d spp, %.2f CPU s, relMSE %.5g, relMSE*cpu_s %.5g\n",
-                    name.c_str(), to_string(kind).c_str(), budget, spp, cpu, rel, rel * cpu);
+        pixel_efficiency[kind == SamplerKind::owen_sobol] = pixel * cpu;
+        std::printf("%-12s %-20s budget %.1f CPU s: %d spp, %.2f CPU s, relMSE %.5g, relMSE*cpu_s %.5g, "
+                    "pixel_relMSE*cpu_s %.5g\n",
+                    name.c_str(), to_string(kind).c_str(), budget, spp, cpu, rel, rel * cpu, pixel * cpu);
         std::fflush(stdout);
       }
-      std::printf("%-12s budget %.1f CPU s: owen-sobol / independent-lattice relMSE*cpu_s %.3f\n", name.c_str(),
-                  budget, efficiency[1] / efficiency[0]);
+      std::printf("%-12s budget %.1f CPU s: owen-sobol / independent-lattice relMSE*cpu_s %.3f, pixel_relMSE*cpu_s "
+                  "%.3f\n",
+                  name.c_str(), budget, efficiency[1] / efficiency[0], pixel_efficiency[1] / pixel_efficiency[0]);
     }
   }
   return 0;

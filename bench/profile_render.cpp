@@ -2,7 +2,7 @@
 // (perf record, valgrind --tool=callgrind): renders the Cornell box of
 // bench_support.h, or replays the rays of one such render through Embree.
 //
-//   candela_profile render [passes] [threads]   passes renders of 1 spp (default 1, 1 thread)
+//   candela_profile render [passes] [threads] [sampler]   passes renders of 1 spp (default 1, 1 thread, owen-sobol)
 //   candela_profile replay [passes] [threads]   record once, then replay passes times
 //   candela_profile image FILE SPP SEED           writes each pixel's mean Y and its standard error
 //   candela_profile compare FILE_A FILE_B         how far apart two such images are, in standard errors
@@ -19,6 +19,7 @@
 #include "bench/bench_support.h"
 #include "imaging/exr_reader.h"
 #include "integrators/film.h"
+#include "integrators/sampler_kind.h"
 
 namespace {
 
@@ -104,8 +105,9 @@ int main(int argc, char** argv) {
   RayCounts rays;
   if (mode == "render") {
     Film film(kSize, kSize);
-    for (int i = 0; i < passes; ++i)
-      rays += render_image(*box.scene, box.camera, bench_settings(threads), film, {}).rays;
+    RenderSettingsResolved settings = bench_settings(threads);
+    if (argc > 4) settings.tracer.sampler = parse_sampler_kind(argv[4], "candela_profile");
+    for (int i = 0; i < passes; ++i) rays += render_image(*box.scene, box.camera, settings, film, {}).rays;
   } else {
     const Recording rec = record_rays();
     const double w = wall_seconds(), c = process_cpu_seconds();

@@ -35,6 +35,15 @@ inline std::uint32_t reverse_bits(std::uint32_t x) {
   return __builtin_bswap32(x);
 }
 
+// Both halves of x bit-reversed at once: reverse_bits of the low half in
+// the high half and of the high half in the low half (the 64-bit reversal).
+inline std::uint64_t reverse_bits_pair(std::uint64_t x) {
+  x = ((x >> 1) & 0x5555555555555555ull) | ((x & 0x5555555555555555ull) << 1);
+  x = ((x >> 2) & 0x3333333333333333ull) | ((x & 0x3333333333333333ull) << 2);
+  x = ((x >> 4) & 0x0f0f0f0f0f0f0f0full) | ((x & 0x0f0f0f0f0f0f0f0full) << 4);
+  return __builtin_bswap64(x);
+}
+
 // A bijection of 32-bit integers in which output bit b depends only on input
 // bits 0..b: each step (adding the seed, xor with a multiple by an even
 // constant) is invertible and carries information only towards higher bits.
@@ -93,9 +102,12 @@ struct Point2 {
 inline Point2 scrambled_sobol_2d_reversed_index(std::uint32_t n_reversed, std::uint32_t shuffle_seed,
                                                 std::uint32_t x_seed, std::uint32_t y_seed) {
   const std::uint32_t i = reverse_bits(laine_karras_permutation(n_reversed, shuffle_seed));  // shuffle_index(n)
-  // Dimension 0 bit-reversed is the index itself.
-  return {nested_uniform_scramble_reversed(i, x_seed),
-          nested_uniform_scramble_reversed(sobol_dimension1_reversed(i), y_seed)};
+  // Dimension 0 bit-reversed is the index itself. The two final reversals of
+  // nested_uniform_scramble_reversed are done as one 64-bit reversal.
+  const std::uint64_t x = laine_karras_permutation(i, x_seed);
+  const std::uint64_t y = laine_karras_permutation(sobol_dimension1_reversed(i), y_seed);
+  const std::uint64_t r = reverse_bits_pair((y << 32) | x);
+  return {static_cast<std::uint32_t>(r >> 32), static_cast<std::uint32_t>(r)};
 }
 inline Point2 scrambled_sobol_2d(std::uint32_t n, std::uint32_t shuffle_seed, std::uint32_t x_seed,
                                  std::uint32_t y_seed) {

@@ -45,6 +45,28 @@ TEST(OwenSobol, ReverseBitsMirrorsTheWord) {
   for (std::uint32_t x : seeds(100, 1)) EXPECT_EQ(reverse_bits(reverse_bits(x)), x);
 }
 
+TEST(OwenSobol, PairReversalReversesEachHalfIntoTheOther) {
+  for (std::uint32_t x : seeds(100, 2))
+    for (std::uint32_t y : seeds(3, x)) {
+      const std::uint64_t r = reverse_bits_pair((static_cast<std::uint64_t>(y) << 32) | x);
+      EXPECT_EQ(static_cast<std::uint32_t>(r >> 32), reverse_bits(x));
+      EXPECT_EQ(static_cast<std::uint32_t>(r), reverse_bits(y));
+    }
+}
+
+// The 2-D point (its two reversals done as one) is the shuffled index's two dimensions, each scrambled alone.
+TEST(OwenSobol, TwoDimensionalPointIsEachDimensionScrambled) {
+  for (std::uint32_t n = 0; n < 300; ++n)
+    for (std::uint32_t k : seeds(3, n + 7)) {
+      const std::uint32_t shuffle = k, xs = k * 0x9e3779b9u + 1u, ys = k ^ 0x85ebca6bu;
+      const Point2 p = scrambled_sobol_2d(n, shuffle, xs, ys);
+      const std::uint32_t i = shuffle_index(n, shuffle);
+      EXPECT_EQ(p.x, nested_uniform_scramble(sobol_dimension0(i), xs));
+      EXPECT_EQ(p.y, nested_uniform_scramble(sobol_dimension1(i), ys));
+      EXPECT_EQ(p.x, scrambled_sobol_1d(n, shuffle, xs));
+    }
+}
+
 // Dimension 1 from the superset transform equals the direction-number recurrence of the polynomial x + 1
 // (v_1 = 1/2, v_k = v_(k-1) xor v_(k-1)/2): x_i = xor of v_k over the set bits k of i.
 TEST(OwenSobol, DimensionOneMatchesItsDirectionNumbers) {
