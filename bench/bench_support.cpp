@@ -2,7 +2,10 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <stdexcept>
 #include <limits>
 
 #include <tbb/blocked_range.h>
@@ -54,14 +57,60 @@ RenderSettingsResolved bench_settings(int threads) {
   return s;
 }
 
-Recording record_rays() {
-  const CornellBox& box = cornell_box();
-  Film film(kSize, kSize);
+CornellBox load_bench_scene(const std::string& file) {
+  SceneDescription d = load_scene_file(file);
+  if (!d.camera) throw std::runtime_error(file + ": the scene has no camera");
+  auto scene = Scene::build(d);
+  const auto& c = *d.camera;
+  const int height = std::max(1, static_cast<int>(static_cast<double>(kSize) * c.height / c.width + 0.5));
+  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, kSize, height);
+  return {std::move(d), std::move(scene), camera};
+}
+
+CornellBox cornell_box_with_mesh_sphere(int segments) {
+  if (segments < 4) throw std::invalid_argument("a mesh sphere needs at least 4 segments");
+  SceneDescription d = parse_scene(kDefaultSceneJson, kDefaultSceneName);
+  if (!d.materials.count("white")) throw std::runtime_error("the default scene has no \"white\" material");
+  TriangleMesh mesh;
+  const int rings = segments / 2;
+  const glm::dvec3 center(0.278, 0.25, 0.28);
+  const double radius = 0.12, pi = 3.14159265358979323846;
+  for (int r = 0; r <= rings; ++r)
+    for (int k = 0; k <= segments; ++k) {
+      const double theta = pi * r / rings, phi = 2.0 * pi * k / segments;
+      mesh.positions.push_back(glm::vec3(
+          center + radius * glm::dvec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi))));
+    }
+  const auto at = [&](int r, int k) { return static_cast<std::uint32_t>(r * (segments + 1) + k); };
+  for (int r = 0; r < rings; ++r)
+    for (int k = 0; k < segments; ++k) {
+      // The pole rows' degenerate triangles are left out.
+      if (r > 0) mesh.indices.insert(mesh.indices.end(), {at(r, k), at(r + 1, k), at(r, k + 1)});
+      if (r + 1 < rings) mesh.indices.insert(mesh.indices.end(), {at(r, k + 1), at(r + 1, k), at(r + 1, k + 1)});
+    }
+  ShapeDescription shape;
+  shape.geometry = std::move(mesh);
+  shape.material = "white";
+  shape.key_path = "bench: mesh sphere";
+  d.shapes.push_back(std::move(shape));
+  auto scene = Scene::build(d);
+  const auto& c = *d.camera;
+  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, kSize, kSize);
+  return {std::move(d), std::move(scene), camera};
+}
+
+Recording record_rays(const CornellBox& box, const RenderSettingsResolved& settings) {
+  Film film(box.camera.width(), box.camera.height());
   Recorder recorder;
   RenderControl control;
   control.observer = &recorder;
-  const RenderStats stats = render_image(*box.scene, box.camera, bench_settings(0), film, control);
+  const RenderStats stats = render_image(*box.scene, box.camera, settings, film, control);
   return {recorder.take(), stats.rays};
+}
+
+Recording record_rays() {
+  RenderSettingsResolved settings = bench_settings(0);
+  return record_rays(cornell_box(), settings);
 }
 
 unsigned cast(RTCScene scene, const RecordedRay& r) {

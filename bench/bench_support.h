@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -31,6 +32,11 @@ struct CornellBox {
 
 // Built once (thread-safe), then read-only.
 const CornellBox& cornell_box();
+// Any scene file prepared the same way: its camera at kSize pixels wide (the height from its aspect ratio).
+CornellBox load_bench_scene(const std::string& file);
+// The Cornell box with a white sphere of 2 x segments x segments/2 triangles (a UV sphere, radius 0.12 m, in the
+// middle of the room) added: the same shading work per vertex against a heavier traversal.
+CornellBox cornell_box_with_mesh_sphere(int segments);
 
 // kSpp samples per pixel, kMaxDepth, kSeed; threads 0 means all cores.
 RenderSettingsResolved bench_settings(int threads);
@@ -46,7 +52,9 @@ struct Recording {
 };
 
 // The rays of one render with bench_settings (the same set whatever the thread count).
-Recording record_rays();
+Recording record_rays();  // of the Cornell box
+// The rays of one render of box with settings (its max depth and sampler; one pass).
+Recording record_rays(const CornellBox& box, const RenderSettingsResolved& settings);
 
 // One query set up as GeometryScene::intersect / occluded do; 1 for a hit.
 unsigned cast(RTCScene scene, const RecordedRay& ray);

@@ -2,8 +2,12 @@
 // (perf record, valgrind --tool=callgrind): renders the Cornell box of
 // bench_support.h, or replays the rays of one such render through Embree.
 //
-//   candela_profile render [passes] [threads] [sampler]   passes renders of 1 spp (default 1, 1 thread, owen-sobol)
-//   candela_profile replay [passes] [threads]   record once, then replay passes times
+//   candela_profile render [passes] [threads] [sampler] [scene.json]
+//                                     passes renders of 1 spp (default 1, 1 thread, owen-sobol, the Cornell box;
+//                                     a scene file's camera at 512 pixels wide, max depth 5;
+//                                     cornell-mesh-sphere:N adds a sphere of N x N triangles to the box)
+//   candela_profile replay [passes] [threads] [sampler] [scene.json]
+//                                     record once, then replay passes times
 //   candela_profile image FILE SPP SEED           writes each pixel's mean Y and its standard error
 //   candela_profile compare FILE_A FILE_B         how far apart two such images are, in standard errors
 //   candela_profile checksum FILE.exr             a hash of every channel's pixel bits (not the header, which
@@ -12,7 +16,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -95,21 +101,36 @@ int main(int argc, char** argv) {
   if (mode == "checksum" && argc == 3) return checksum_exr(argv[2]);
   const int passes = argc > 2 ? std::atoi(argv[2]) : 1;
   const int threads = argc > 3 ? std::atoi(argv[3]) : 1;
-  if ((mode != "render" && mode != "replay") || passes < 1 || threads < 1) {
-    std::fprintf(stderr, "usage: candela_profile render|replay [passes >= 1] [threads >= 1]\n"
+  if ((mode != "render" && mode != "replay") || passes < 1 || threads < 1 || argc > 6) {
+    std::fprintf(stderr, "usage: candela_profile render|replay [passes >= 1] [threads >= 1] [sampler] [scene.json]\n"
                          "       candela_profile image FILE SPP SEED | compare FILE_A FILE_B | checksum FILE.exr\n");
     return 2;
   }
-  const CornellBox& box = cornell_box();
+  RenderSettingsResolved settings = bench_settings(threads);
+  std::unique_ptr<CornellBox> loaded;
+  try {
+    if (argc > 4) settings.tracer.sampler = parse_sampler_kind(argv[4], "candela_profile");
+    if (argc > 5) {
+      const std::string scene = argv[5];
+      const std::string mesh_sphere = "cornell-mesh-sphere:";
+      loaded = std::make_unique<CornellBox>(
+          scene.rfind(mesh_sphere, 0) == 0 ? cornell_box_with_mesh_sphere(std::stoi(scene.substr(mesh_sphere.size())))
+                                           : load_bench_scene(scene));
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "candela_profile: %s\n", e.what());
+    return 2;
+  }
+  const CornellBox& box = loaded ? *loaded : cornell_box();
   const double wall0 = wall_seconds(), cpu0 = process_cpu_seconds();
   RayCounts rays;
   if (mode == "render") {
-    Film film(kSize, kSize);
-    RenderSettingsResolved settings = bench_settings(threads);
-    if (argc > 4) settings.tracer.sampler = parse_sampler_kind(argv[4], "candela_profile");
+    Film film(box.camera.width(), box.camera.height());
     for (int i = 0; i < passes; ++i) rays += render_image(*box.scene, box.camera, settings, film, {}).rays;
   } else {
-    const Recording rec = record_rays();
+    RenderSettingsResolved record = settings;
+    record.threads = 0;
+    const Recording rec = record_rays(box, record);
     const double w = wall_seconds(), c = process_cpu_seconds();
     std::uint64_t hits = 0;
     for (int i = 0; i < passes; ++i) hits += replay(box.scene->geometry().embree_scene(), rec.rays, threads);
@@ -119,10 +140,11 @@ int main(int argc, char** argv) {
                 wall_seconds() - w, process_cpu_seconds() - c);
   }
   const double wall = wall_seconds() - wall0, cpu = process_cpu_seconds() - cpu0;
-  const double samples = static_cast<double>(kSize) * kSize * kSpp * passes;
+  const double samples = static_cast<double>(box.camera.width()) * box.camera.height() * kSpp * passes;
   std::printf("%s: %d x %dx%d at 1 spp, depth %d, %d threads: %.3f s wall, %.3f s CPU, %.0f samples/CPU-s, "
               "%.2f rays/sample (%llu camera, %llu bounce, %llu shadow)\n",
-              mode.c_str(), passes, kSize, kSize, kMaxDepth, threads, wall, cpu, samples / cpu,
+              mode.c_str(), passes, box.camera.width(), box.camera.height(), settings.tracer.max_depth, threads, wall,
+              cpu, samples / cpu,
               static_cast<double>(rays.total()) / samples, static_cast<unsigned long long>(rays.camera),
               static_cast<unsigned long long>(rays.bounce), static_cast<unsigned long long>(rays.shadow));
   return 0;
