@@ -129,6 +129,7 @@ TEST(RenderOutput, StoppedRendersKeepWhatWasComputed) {
     "lights": [{"type": "environment", "spectrum": "D65", "luminance": 100}]
   })";
   const fs::path timed = dir / "timed.exr";
+  fs::remove(timed);
   const auto t = test::run_candela("render " + scene.string() + " -o " + timed.string() + " --spp 10000000 --time 0.5", true);
   EXPECT_EQ(t.exit_code, 0) << t.out;
   EXPECT_NE(t.out.find("stopped early"), std::string::npos) << t.out;
@@ -149,7 +150,11 @@ TEST(RenderOutput, StoppedRendersKeepWhatWasComputed) {
   EXPECT_LT(spp, 10000000);
 
   const fs::path interrupted = dir / "interrupted.exr";
-  const std::string cmd = "timeout -s INT 1 " + test::candela_binary() + " render " + scene.string() + " -o " +
+  fs::remove(interrupted);  // so that the file checked below is this run's
+  // --foreground: timeout then signals the render once. Without it, timeout also signals its own process group,
+  // which holds the render: a second SIGINT that arrives after the first was handled means "exit now, without a
+  // file" (stop_signals.h), and on a loaded machine the two do not always merge into one.
+  const std::string cmd = "timeout --foreground -s INT 1 " + test::candela_binary() + " render " + scene.string() + " -o " +
                           interrupted.string() + " --spp 10000000 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
