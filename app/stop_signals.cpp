@@ -1,5 +1,6 @@
 #include "app/stop_signals.h"
 
+#include <time.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -15,18 +16,35 @@ namespace {
 std::atomic<bool> g_stop{false};
 std::atomic<unsigned> g_state{0};
 constexpr unsigned kWriting = 1u << 16;
-static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<unsigned>::is_always_lock_free,
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<unsigned>::is_always_lock_free &&
+                  std::atomic<long long>::is_always_lock_free,
               "a signal handler may only touch lock-free atomics");
+
+// When the first signal arrived (CLOCK_MONOTONIC, ns). The same signal again within kDuplicateNs is the same
+// request delivered twice, not a second one: `timeout` (without --foreground) signals its child and then its
+// own process group, which holds the child, and a kill of a process group does the same; on a loaded machine
+// the two copies do not always merge into one pending signal. A person pressing Ctrl-C twice is slower.
+std::atomic<long long> g_first_ns{0};
+constexpr long long kDuplicateNs = 200'000'000;  // 0.2 s
+
+long long monotonic_ns() {  // clock_gettime is async-signal-safe (POSIX)
+  timespec t{};
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return static_cast<long long>(t.tv_sec) * 1'000'000'000LL + t.tv_nsec;
+}
 
 extern "C" void on_stop_signal(int signal) {
   const unsigned sig = static_cast<unsigned>(signal) & 0xffu;
   unsigned s = g_state.load();
   for (;;) {
     if ((s & 0xffu) == 0) {  // the first signal: ask the loops to stop
+      g_first_ns.store(monotonic_ns());
       if (g_state.compare_exchange_weak(s, s | sig)) {
         g_stop.store(true);
         return;
       }
+    } else if ((s & 0xffu) == sig && monotonic_ns() - g_first_ns.load() < kDuplicateNs) {
+      return;  // a copy of the first
     } else if (s & kWriting) {  // a second one during a write: exit when the file is complete
       if (g_state.compare_exchange_weak(s, s | (sig << 8))) return;
     } else {

@@ -5,16 +5,19 @@
 // The first signal sets a flag that the render and probe loops poll at their
 // safe points (between tiles and passes); the command then writes what was
 // computed, flagged stoppedEarly, and exits with 128 + the signal's number
-// (130 for SIGINT, 143 for SIGTERM). A second signal exits at once with
+// (130 for SIGINT, 143 for SIGTERM). The same signal again within 0.2 s is
+// taken for a copy of the first (`timeout` and process-group kills deliver
+// one request twice) and ignored. A second signal exits at once with
 // _exit(128 + its number), writing nothing more; if it arrives while an
 // output file is being written (inside a StopSignals::Writing scope), the
 // exit waits until that file is complete under its final name, so that
 // neither a partial file nor a temporary is left behind.
 //
 // Signal handlers can reach only process-wide state, so the state lives in
-// stop_signals.cpp as two lock-free atomics and nothing else: the stop flag
-// the loops poll (their interface takes an std::atomic<bool>) and one word
-// holding the first signal's number and whether a file is being written.
+// stop_signals.cpp as three lock-free atomics and nothing else: the stop flag
+// the loops poll (their interface takes an std::atomic<bool>), one word
+// holding the first signal's number and whether a file is being written, and
+// the first signal's time.
 // Hence at most one StopSignals may exist at a time.
 
 #include <atomic>

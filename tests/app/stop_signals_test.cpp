@@ -235,6 +235,54 @@ TEST(StopSignalsDeathTest, ASecondSignalExitsAtOnce) {
   EXPECT_FALSE(fs::exists(marker));
 }
 
+// The same signal twice in quick succession (timeout and process-group kills deliver one request to a process
+// twice) is one request: the loops stop and the work is kept. The same signal 0.3 s later is a second request.
+TEST(StopSignalsDeathTest, TheSameSignalTwiceAtOnceIsOneRequest) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        const StopSignals signals;
+        raise(SIGINT);
+        raise(SIGINT);  // handled before raise returns, so it is not merged with the first by the kernel
+        std::exit(signals.stop_flag()->load() && signals.exit_code(0) == 130 ? 7 : 1);
+      },
+      testing::ExitedWithCode(7), "");
+  const fs::path marker = scratch("same_later") / "reached";
+  EXPECT_EXIT(
+      {
+        const StopSignals signals;
+        raise(SIGINT);
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        raise(SIGINT);
+        std::ofstream(marker) << "reached";
+        std::exit(0);
+      },
+      testing::ExitedWithCode(130), "");
+  EXPECT_FALSE(fs::exists(marker));
+}
+
+// A render signalled the way `timeout -s INT` does without --foreground (the process, then its process group
+// at once) keeps its work, however the two copies are scheduled.
+TEST(StopSignals, ACopyOfTheSignalToTheProcessGroupKeepsTheWork) {
+  const fs::path dir = scratch("group_copy");
+  // Large enough that the first pass (which a stop always completes) outlasts the gap between the copies, so the
+  // second one arrives while the render is still running.
+  std::string scene = kScene;
+  scene.replace(scene.find("[32, 32]"), 8, "[1024, 1024]");
+  std::ofstream(dir / "scene.json") << scene;
+  const fs::path out = dir / "out.exr";
+  Child child(dir, {"render", (dir / "scene.json").string(), "--spp", "16777216", "-o", out.string()});
+  ASSERT_TRUE(child.wait_for("candela render: integrator", 30s));
+  child.signal(SIGINT);
+  // Long enough for the first to have been handled (two pending copies merge in the kernel), well inside 0.2 s:
+  // without the rule the second copy is a second request, which exits without a file.
+  std::this_thread::sleep_for(50ms);
+  child.signal(SIGINT);
+  EXPECT_EQ(child.exit_code(30s), 130) << child.err();
+  EXPECT_NE(child.err().find("stopped early"), std::string::npos) << child.err();
+  EXPECT_TRUE(fs::exists(out));
+}
+
 // A second signal during a write waits for the file to be complete, then exits.
 TEST(StopSignalsDeathTest, ASecondSignalWaitsForTheFileBeingWritten) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
