@@ -20,13 +20,17 @@
 namespace candela::bench {
 namespace {
 
-CornellBox load_cornell_box() {
-  SceneDescription d = parse_scene(kDefaultSceneJson, kDefaultSceneName);
+// A description built, with its camera at kSize pixels wide (the height from its aspect ratio).
+CornellBox prepared(SceneDescription d) {
+  if (!d.camera) throw std::runtime_error(d.file + ": the scene has no camera");
   auto scene = Scene::build(d);
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, kSize, kSize);
+  const int height = std::max(1, static_cast<int>(static_cast<double>(kSize) * c.height / c.width + 0.5));
+  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, kSize, height);
   return {std::move(d), std::move(scene), camera};
 }
+
+CornellBox load_cornell_box() { return prepared(parse_scene(kDefaultSceneJson, kDefaultSceneName)); }
 
 class Recorder final : public RayObserver {
  public:
@@ -57,15 +61,7 @@ RenderSettingsResolved bench_settings(int threads) {
   return s;
 }
 
-CornellBox load_bench_scene(const std::string& file) {
-  SceneDescription d = load_scene_file(file);
-  if (!d.camera) throw std::runtime_error(file + ": the scene has no camera");
-  auto scene = Scene::build(d);
-  const auto& c = *d.camera;
-  const int height = std::max(1, static_cast<int>(static_cast<double>(kSize) * c.height / c.width + 0.5));
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, kSize, height);
-  return {std::move(d), std::move(scene), camera};
-}
+CornellBox load_bench_scene(const std::string& file) { return prepared(load_scene_file(file)); }
 
 CornellBox cornell_box_with_mesh_sphere(int segments) {
   if (segments < 4) throw std::invalid_argument("a mesh sphere needs at least 4 segments");
@@ -93,10 +89,7 @@ CornellBox cornell_box_with_mesh_sphere(int segments) {
   shape.material = "white";
   shape.key_path = "bench: mesh sphere";
   d.shapes.push_back(std::move(shape));
-  auto scene = Scene::build(d);
-  const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, kSize, kSize);
-  return {std::move(d), std::move(scene), camera};
+  return prepared(std::move(d));
 }
 
 Recording record_rays(const CornellBox& box, const RenderSettingsResolved& settings) {

@@ -170,6 +170,22 @@ ReferenceImage reference(const Setup& s, const Options& o) {
   return load_reference_image(file);
 }
 
+// relMSE, per-pixel relMSE and CPU seconds of one sampler at spp, each the mean over seeds 1..o.seeds.
+struct Measured {
+  double rel_mse, pixel_rel_mse, cpu_s;
+};
+Measured measure(const Setup& s, const ReferenceImage& ref, SamplerKind kind, int spp, const Options& o) {
+  Measured m{0.0, 0.0, 0.0};
+  for (int seed = 1; seed <= o.seeds; ++seed) {
+    const Rendered r = render(s, kind, spp, static_cast<std::uint64_t>(seed), o.threads);
+    const XyzImage image = r.film.to_image();
+    m.rel_mse += reference_image_error(image, ref).rel_mse / o.seeds;
+    m.pixel_rel_mse += pixel_rel_mse(image, ref) / o.seeds;
+    m.cpu_s += r.cpu_s / o.seeds;
+  }
+  return m;
+}
+
 int run(const Options& o) {
   g_repeat = o.repeat;
   std::printf("%-12s %-20s %5s %9s %12s %12s %12s %14s %14s\n", "scene", "sampler", "spp", "cpu_s", "relMSE",
@@ -180,14 +196,7 @@ int run(const Options& o) {
     std::vector<double> per_sample[2], per_sample_pixel[2], cpu_of[2];
     for (const SamplerKind kind : {SamplerKind::independent_lattice, SamplerKind::owen_sobol}) {
       for (const int spp : o.spp) {
-        double rel = 0.0, cpu = 0.0, pixel = 0.0;
-        for (int seed = 1; seed <= o.seeds; ++seed) {
-          const Rendered r = render(s, kind, spp, static_cast<std::uint64_t>(seed), o.threads);
-          const XyzImage image = r.film.to_image();
-          rel += reference_image_error(image, ref).rel_mse / o.seeds;
-          pixel += pixel_rel_mse(image, ref) / o.seeds;
-          cpu += r.cpu_s / o.seeds;
-        }
+        const auto [rel, pixel, cpu] = measure(s, ref, kind, spp, o);
         per_sample[kind == SamplerKind::owen_sobol].push_back(rel * spp);
         per_sample_pixel[kind == SamplerKind::owen_sobol].push_back(pixel * spp);
         cpu_of[kind == SamplerKind::owen_sobol].push_back(cpu);
@@ -207,14 +216,7 @@ int run(const Options& o) {
       for (const SamplerKind kind : {SamplerKind::independent_lattice, SamplerKind::owen_sobol}) {
         const double per_spp = render(s, kind, 4, 999, o.threads).cpu_s / 4.0;
         const int spp = std::max(1, static_cast<int>(budget / per_spp + 0.5));
-        double rel = 0.0, pixel = 0.0, cpu = 0.0;
-        for (int seed = 1; seed <= o.seeds; ++seed) {
-          const Rendered r = render(s, kind, spp, static_cast<std::uint64_t>(seed), o.threads);
-          const XyzImage image = r.film.to_image();
-          rel += reference_image_error(image, ref).rel_mse / o.seeds;
-          pixel += pixel_rel_mse(image, ref) / o.seeds;
-          cpu += r.cpu_s / o.seeds;
-        }
+        const auto [rel, pixel, cpu] = measure(s, ref, kind, spp, o);
         efficiency[kind == SamplerKind::owen_sobol] = rel * cpu;
         pixel_efficiency[kind == SamplerKind::owen_sobol] = pixel * cpu;
         std::printf("%-12s %-20s budget %.1f CPU s: %d spp, %.2f CPU s, relMSE %.5g, relMSE*cpu_s %.5g, "
