@@ -80,8 +80,8 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
                                         DirectLightWeighting::mis, counts, observer);
 
     // BSDF sampling for the next vertex.
-    // Lambert has one lobe and ignores u_lobe: its dimension is skipped, not computed (the same later samples).
-    const float u_lobe = binding.lambert ? (stream.skip_1d(), 0.0f) : stream.next_1d();
+    // A BSDF of one lobe ignores u_lobe: its dimension is skipped, not computed (the same later samples).
+    const float u_lobe = bsdf.uses_lobe_sample() ? stream.next_1d() : (stream.skip_1d(), 0.0f);
     const glm::vec2 u_dir = stream.next_2d();
     const auto bs = bsdf.sample(wo, u_lobe, u_dir, lambda);
     if (!bs || !(bs->pdf > 0.0f)) break;

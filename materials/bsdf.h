@@ -97,6 +97,8 @@ class Bsdf {
   virtual bool is_specular() const { return false; }
   // True if sampling may depend on the hero wavelength (dispersion).
   virtual bool is_dispersive() const { return false; }
+  // False if sample() ignores u_lobe (a BSDF of one lobe): a caller may then skip drawing it (SampleStream::skip_1d).
+  virtual bool uses_lobe_sample() const { return true; }
   virtual std::string describe() const = 0;
 };
 

@@ -18,6 +18,7 @@ class Lambert final : public Bsdf {
   std::optional<BsdfSample> sample(const glm::vec3& wo, float u_lobe, const glm::vec2& u,
                                    SampledWavelengths& lambda) const override;
   std::string describe() const override;
+  bool uses_lobe_sample() const override { return false; }
   // The reflectance at the wavelengths lambda: the values eval (times 1/pi) and sample use.
   SampledSpectrum reflectance(const SampledWavelengths& lambda) const { return reflectance_.sample(lambda); }
 

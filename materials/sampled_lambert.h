@@ -17,6 +17,7 @@ class SampledLambert final : public Bsdf {
   std::optional<BsdfSample> sample(const glm::vec3& wo, float u_lobe, const glm::vec2& u,
                                    SampledWavelengths& lambda) const override;
   std::string describe() const override;
+  bool uses_lobe_sample() const override { return false; }
   const SampledSpectrum& reflectance() const { return reflectance_; }
 
  private:

@@ -17,6 +17,7 @@ class SampledMirror final : public Bsdf {
   std::optional<BsdfSample> sample(const glm::vec3& wo, float u_lobe, const glm::vec2& u,
                                    SampledWavelengths& lambda) const override;
   bool is_specular() const override { return true; }
+  bool uses_lobe_sample() const override { return false; }
   std::string describe() const override { return "mirror (textured)"; }
 
  private:

@@ -7,7 +7,10 @@
 #include <numbers>
 
 #include "materials/hemisphere_sampling.h"
+#include "materials/dielectric.h"
 #include "materials/mirror.h"
+#include "materials/sampled_lambert.h"
+#include "materials/sampled_mirror.h"
 #include "spectral/tabulated_spectrum.h"
 #include "support/test_random.h"
 
@@ -41,6 +44,39 @@ TEST(Lambert, SampleWeightIsTheAlbedoAndPdfMatches) {
       }
     }
   }
+}
+
+// A BSDF that declares uses_lobe_sample() false lets the path tracer skip drawing u_lobe, so its sample must not
+// depend on it: every field is the same for u_lobe 0 and 0.999. A BSDF of two lobes declares true (the glass
+// picks reflection or refraction with u_lobe, so the same check finds different directions there).
+TEST(Lambert, OneLobeBsdfsIgnoreTheLobeSampleAndSaySo) {
+  const Lambert lambert(tabulated_spectrum({360, 830}, {0.2, 0.8}));
+  const Mirror mirror(tabulated_spectrum({360, 830}, {0.9, 0.5}));
+  const SampledLambert sampled_lambert(SampledSpectrum(0.4f));
+  const SampledMirror sampled_mirror(SampledSpectrum(0.7f));
+  const Dielectric glass(IndexOfRefraction::constant(1.5));
+  test::TestRandom rng(11);
+  const auto same_for_any_lobe = [&](const Bsdf& bsdf) {
+    for (int i = 0; i < 200; ++i) {
+      glm::vec3 wo = direction(static_cast<float>(1.5 * rng.uniform()), static_cast<float>(6.0 * rng.uniform()));
+      if (i % 2) wo.z = -wo.z;
+      const glm::vec2 u(static_cast<float>(rng.uniform()), static_cast<float>(rng.uniform()));
+      const SampledWavelengths start = SampledWavelengths::sample_uniform(rng.uniform());
+      SampledWavelengths la = start, lb = start;
+      const auto a = bsdf.sample(wo, 0.0f, u, la), b = bsdf.sample(wo, 0.999f, u, lb);
+      if (a.has_value() != b.has_value()) return false;
+      if (!a) continue;
+      if (a->wi != b->wi || a->pdf != b->pdf || a->delta != b->delta || !(a->f == b->f)) return false;
+    }
+    return true;
+  };
+  for (const Bsdf* bsdf : std::initializer_list<const Bsdf*>{&lambert, &mirror, &sampled_lambert, &sampled_mirror}) {
+    SCOPED_TRACE(bsdf->describe());
+    EXPECT_FALSE(bsdf->uses_lobe_sample());
+    EXPECT_TRUE(same_for_any_lobe(*bsdf));
+  }
+  EXPECT_TRUE(glass.uses_lobe_sample());
+  EXPECT_FALSE(same_for_any_lobe(glass));
 }
 
 TEST(Lambert, PdfIntegratesToOneAndIsReciprocal) {
