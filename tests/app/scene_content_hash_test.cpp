@@ -4,6 +4,8 @@
 // cannot be merged with the others.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -48,14 +50,27 @@ TEST(SceneContentHash, FollowsAGltfToItsBufferAndImage) {
   EXPECT_NE(scene_content_hash(gltf, ""), g0);
 }
 
+// 64-bit FNV-1a in hex, as part_option.h documents the hash: written out here so the test can tell what was hashed.
+std::string fnv1a_hex(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ULL;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
 TEST(SceneContentHash, AFileNamedTwiceOrInACycleIsHashedOnce) {
   const fs::path dir = fs::path(testing::TempDir()) / "candela_scene_hash_cycle";
   fs::create_directories(dir);
-  // a.json names b.json, which names a.json back: the walk ends.
-  write(dir / "a.json", R"({"next": "b.json", "again": "b.json"})");
-  write(dir / "b.json", R"({"next": "a.json"})");
+  // a.json names b.json twice, and b.json names a.json back: the walk ends, and each file counts once.
+  const std::string a = R"({"next": "b.json", "again": "b.json"})", b = R"({"next": "a.json"})";
+  write(dir / "a.json", a);
+  write(dir / "b.json", b);
   const std::string h = scene_content_hash((dir / "a.json").string(), "");
-  EXPECT_EQ(h.size(), 16u);
+  // The scene's bytes, then each named file once: its name as written, then its bytes. Hashing b.json a
+  // second time, or a.json again through the cycle, would give another value.
+  EXPECT_EQ(h, fnv1a_hex(a + "\nb.json\n" + b));
+  EXPECT_NE(h, fnv1a_hex(a + "\nb.json\n" + b + "\nb.json\n" + b));
   write(dir / "b.json", R"({"next": "a.json", "x": 1})");
   EXPECT_NE(scene_content_hash((dir / "a.json").string(), ""), h);
 }
