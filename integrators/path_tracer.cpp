@@ -8,6 +8,12 @@
 #include "geometry/ray_offset.h"
 
 namespace candela {
+namespace {
+// The sets a scattering vertex draws after begin_vertex (estimate_direct_light's light choice and light point,
+// then the lobe and direction of bsdf.sample), numbered as SampleStream::prefetch counts them.
+constexpr int kLightPointSet = 2, kDirectionSet = 4;
+}  // namespace
+
 PathTracer::PathTracer(const Scene& scene, PathTracerSettings settings) : scene_(scene), settings_(settings) {
   const LightSampler& sampler = scene_.light_sampler();
   emitter_probability_.assign(scene_.geometry().shape_count(), 0.0f);
@@ -35,6 +41,13 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
 
   for (int depth = 0;; ++depth) {
     stream.begin_vertex(depth);  // this vertex's sample sets, whatever the earlier vertices drew
+    // A vertex that scatters draws, in order: next-event estimation's light choice (set 1) and light point (2),
+    // the BSDF's lobe (3) and direction (4), then roulette. The two 2-D sets are computed now, while the ray is
+    // cast, rather than on the critical path after the hit (the same values either way).
+    if (depth < settings_.max_depth) {
+      stream.prefetch(kLightPointSet);
+      stream.prefetch(kDirectionSet);
+    }
     if (observer) observer->cast(depth == 0 ? RayKind::camera : RayKind::bounce, ray);
     ++(depth == 0 ? counts.camera : counts.bounce);
     auto hit = scene_.geometry().intersect(ray);

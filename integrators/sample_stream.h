@@ -58,12 +58,25 @@ class SampleStream {
   // the next calls use the sets numbered from this vertex's own base (up to
   // 2^16 calls a vertex).
   void begin_vertex(int depth) {
-    if (sobol_) dimension_ = (static_cast<std::uint64_t>(depth) + 1) << 16;
+    if (sobol_) base_ = dimension_ = (static_cast<std::uint64_t>(depth) + 1) << 16;
+  }
+  // A hint that changes no value: with owen_sobol, computes now the set that the offset-th call after
+  // begin_vertex will draw (a next_1d takes its x), so that its chain of hashes runs while the caller does
+  // other work, such as casting the vertex's ray, instead of when the value is needed. The last kPrefetched
+  // sets are kept; a call for any other set computes it as before. Nothing with independent_lattice.
+  void prefetch(int offset) {
+    if (!sobol_) return;
+    const std::uint64_t set = base_ + static_cast<std::uint64_t>(offset);
+    Prefetched& slot = prefetched_[next_slot_];
+    next_slot_ = (next_slot_ + 1) % kPrefetched;
+    slot.set = set;
+    slot.point = sobol_point(set);
   }
   // Uniforms in [0, 1).
   float next_1d() {
     ++dimension_;
     if (sobol_) {
+      if (const owen::Point2* p = find_prefetched(dimension_)) return owen::to_unit_float(p->x);
       const std::uint64_t h = set_hash(dimension_);
       return owen::to_unit_float(owen::scrambled_sobol_1d_reversed_index(index_reversed_, static_cast<std::uint32_t>(h),
                                                                          static_cast<std::uint32_t>(h >> 32)));
@@ -97,8 +110,14 @@ class SampleStream {
                                                    static_cast<std::uint32_t>(h >> 32),
                                                    static_cast<std::uint32_t>((h * 0x9e3779b97f4a7c15ULL) >> 32));
   }
+  const owen::Point2* find_prefetched(std::uint64_t set) const {
+    for (const Prefetched& slot : prefetched_)
+      if (slot.set == set) return &slot.point;
+    return nullptr;
+  }
   glm::vec2 sobol_2d(std::uint64_t set) const {
-    const owen::Point2 p = sobol_point(set);
+    const owen::Point2* q = find_prefetched(set);
+    const owen::Point2 p = q ? *q : sobol_point(set);
     return {owen::to_unit_float(p.x), owen::to_unit_float(p.y)};
   }
 
@@ -106,6 +125,15 @@ class SampleStream {
   std::uint64_t key_;
   std::uint64_t index_;
   std::uint64_t dimension_ = 0;
+  std::uint64_t base_ = 0;  // the current vertex's first set, less one
+  // Prefetched points, by set; set 0 is never drawn (each call draws the set after dimension_).
+  struct Prefetched {
+    std::uint64_t set = 0;
+    owen::Point2 point{};
+  };
+  static constexpr int kPrefetched = 2;
+  Prefetched prefetched_[kPrefetched];
+  int next_slot_ = 0;
   bool sobol_;
   std::uint32_t index_reversed_;  // after sobol_, from which it is set
 };

@@ -130,6 +130,41 @@ TEST(SampleStream, BeginVertexFixesTheSetsOfAVertex) {
   EXPECT_NE(c.next_1d(), c.next_1d());
 }
 
+// prefetch is a hint: whichever sets are prefetched (the ones drawn next, others, more than are kept, the same
+// twice, none), every value drawn is the one drawn without it, for both samplers.
+TEST(SampleStream, PrefetchChangesNoValue) {
+  const std::vector<std::vector<int>> plans = {{}, {2, 4}, {4, 2}, {1, 2, 3, 4, 5}, {3}, {6, 7}, {2, 2}, {5}};
+  for (SamplerKind kind : {SamplerKind::owen_sobol, SamplerKind::independent_lattice}) {
+    for (std::uint64_t index : {0u, 1u, 77u, 1023u}) {
+      const PathSamples plain = draw(SampleStream(21, 5, index, kind), 4);
+      for (const std::vector<int>& plan : plans) {
+        SampleStream s(21, 5, index, kind);
+        PathSamples p{s.pixel_offset(), s.wavelength_u(), {}, {}};
+        for (int depth = 0; depth < 4; ++depth) {
+          s.begin_vertex(depth);
+          for (int offset : plan) s.prefetch(offset);
+          p.one_d.push_back(s.next_1d());
+          p.two_d.push_back(s.next_2d());
+          p.one_d.push_back(s.next_1d());
+          p.two_d.push_back(s.next_2d());
+          p.one_d.push_back(s.next_1d());
+        }
+        SCOPED_TRACE(testing::Message() << "plan of " << plan.size() << " sets, index " << index);
+        EXPECT_EQ(p.pixel.x, plain.pixel.x);
+        EXPECT_EQ(p.pixel.y, plain.pixel.y);
+        EXPECT_EQ(p.wavelength, plain.wavelength);
+        ASSERT_EQ(p.one_d.size(), plain.one_d.size());
+        for (std::size_t i = 0; i < p.one_d.size(); ++i)
+          EXPECT_EQ(p.one_d[i], plain.one_d[i]) << i;
+        for (std::size_t i = 0; i < p.two_d.size(); ++i) {
+          EXPECT_EQ(p.two_d[i].x, plain.two_d[i].x) << i;
+          EXPECT_EQ(p.two_d[i].y, plain.two_d[i].y) << i;
+        }
+      }
+    }
+  }
+}
+
 // The independent sampler draws exactly what it did before the Sobol' sampler was added: next_1d() is the top
 // 24 bits of mix64(key xor dimension * constant), and begin_vertex leaves its counter alone.
 TEST(SampleStream, IndependentLatticeValuesAreUnchanged) {
