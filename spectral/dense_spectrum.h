@@ -25,6 +25,7 @@
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#include <xmmintrin.h>
 #endif
 
 #include "spectral/sampled_spectrum.h"
@@ -56,10 +57,11 @@ class DenseSpectrum {
       return s;
     }
 #if defined(__SSE2__)
-    static_assert(SampledSpectrum::kSize % 2 == 0);
+    static_assert(SampledSpectrum::kSize == 4, "two pairs of lanes");
     const __m128d lo = _mm_set1_pd(lo_), hi = _mm_set1_pd(hi_), inv_step = _mm_set1_pd(inv_step_);
     int outside_lanes = 0;
-    for (int k = 0; k < SampledSpectrum::kSize; k += 2) {
+    // Lanes k and k + 1 in the low half of a float vector, zero outside the table.
+    const auto pair = [&](int k) {
       const __m128d nm = _mm_set_pd(lambda[k + 1], lambda[k]);
       const __m128d x = _mm_min_pd(_mm_max_pd(nm, lo), hi);  // clamped; NaN -> lo_
       const __m128d inside = _mm_cmpeq_pd(x, nm);
@@ -73,10 +75,12 @@ class DenseSpectrum {
       const __m128d c0 = _mm_unpacklo_pd(a01, b01), c1 = _mm_unpackhi_pd(a01, b01);
       const __m128d c2 = _mm_unpacklo_pd(a23, b23), c3 = _mm_unpackhi_pd(a23, b23);
       const __m128d v = _mm_add_pd(c0, _mm_mul_pd(t, _mm_add_pd(c1, _mm_mul_pd(t, _mm_add_pd(c2, _mm_mul_pd(t, c3))))));
-      const __m128 f = _mm_cvtpd_ps(_mm_and_pd(v, inside));  // zero outside the table
-      s[k] = _mm_cvtss_f32(f);
-      s[k + 1] = _mm_cvtss_f32(_mm_shuffle_ps(f, f, 1));
-    }
+      return _mm_cvtpd_ps(_mm_and_pd(v, inside));
+    };
+    const __m128 f01 = pair(0), f23 = pair(2);
+    // The four lanes assembled in a register: written lane by lane, the vector's later load from memory
+    // waited on four stores (a store-forwarding stall).
+    s = SampledSpectrum::from_vector(_mm_movelh_ps(f01, f23));
     // Outside the table (rare): zero where verified (in the transported range of a spectrum that vanishes
     // there), else exact.
     for (int k = 0; outside_lanes != 0; ++k, outside_lanes >>= 1) {

@@ -33,6 +33,12 @@ class SampledSpectrum {
   explicit SampledSpectrum(const std::array<float, kSize>& v) : v_{} {
     for (int i = 0; i < kSize; ++i) v_[i] = v[i];
   }
+  // From the SIMD vector itself (an SSE __m128 converts to it), without a trip through memory.
+  static SampledSpectrum from_vector(Vector v) {
+    SampledSpectrum s;
+    s.v_ = v;
+    return s;
+  }
 
   float operator[](int i) const { return v_[i]; }
   // A reference to one lane. GCC binds it to the vector element directly; Clang does not allow that, so there it
