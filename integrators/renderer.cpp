@@ -39,9 +39,11 @@ RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, co
           const std::uint64_t pixel = static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(w) + static_cast<std::uint64_t>(x);
           for (int s = first; s < last; ++s) {
             SampleStream stream(settings.seed, pixel, static_cast<std::uint64_t>(s), settings.tracer.sampler);
-            SampledWavelengths lambda = scene.wavelengths().sample(stream.wavelength_u());
+            // The camera ray first, the wavelengths (not needed before the first hit) after: the ray's chain of
+            // dependent operations starts sooner, and the wavelengths' run alongside it (the same values).
             const glm::vec2 film_pos = glm::vec2(static_cast<float>(x), static_cast<float>(y)) + stream.pixel_offset();
             const CameraRay cr = camera.generate_ray(film_pos);
+            SampledWavelengths lambda = scene.wavelengths().sample(stream.wavelength_u());
             Ray ray;
             ray.origin = cr.origin;
             ray.direction = cr.direction;
