@@ -21,9 +21,10 @@
 //   begin_vertex does nothing. The default, for the integrators that draw
 //   their own sample numbering (probes, photon mapping, SPPM).
 //
-// The per-vertex accessors (the constructor, begin_vertex, next_1d, next_2d)
-// are defined here, inline: a path calls them several times per bounce, and a
-// call into another translation unit costs more than the hash itself.
+// The per-vertex accessors (the constructor, begin_vertex, prefetch, next_1d,
+// next_2d) are defined here, inline: a path calls them several times per
+// bounce, and a call into another translation unit costs more than the hash
+// itself.
 
 #include <cstdint>
 #include <glm/vec2.hpp>
