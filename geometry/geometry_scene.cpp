@@ -349,15 +349,17 @@ std::optional<SurfaceHit> GeometryScene::intersect(const Ray& ray) const {
   rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(s.scene, &context, &rh);
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  // One optional, returned by name (so built in the caller's storage), with the hit written into it.
+  std::optional<SurfaceHit> result;
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return result;
 
   const Entry& e = s.entries[rh.hit.geomID];
   const float t = rh.ray.tfar;
-  SurfaceHit hit;
+  SurfaceHit& hit = result.emplace();
   if (std::holds_alternative<Rectangle>(e.shape)) {
-    hit = rectangle_hit(e.rectangle, t, rh.hit.u, rh.hit.v);
+    rectangle_hit(e.rectangle, t, rh.hit.u, rh.hit.v, hit);
   } else if (const auto* m = std::get_if<TriangleMesh>(&e.shape)) {
-    hit = triangle_hit(*m, e.triangles[rh.hit.primID], rh.hit.primID, t, rh.hit.u, rh.hit.v);
+    triangle_hit(*m, e.triangles[rh.hit.primID], rh.hit.primID, t, rh.hit.u, rh.hit.v, hit);
     hit.primitive_index = e.source_triangle[rh.hit.primID];
   } else if (const auto* sp = std::get_if<Sphere>(&e.shape)) {
     hit = sphere_hit(*sp, ray, t);
@@ -365,7 +367,7 @@ std::optional<SurfaceHit> GeometryScene::intersect(const Ray& ray) const {
     hit = disk_hit(std::get<Disk>(e.shape), ray, t);
   }
   hit.shape_index = rh.hit.geomID;
-  return hit;
+  return result;
 }
 
 bool GeometryScene::occluded(const Ray& ray) const { return occluded(ray, ray.tmax); }

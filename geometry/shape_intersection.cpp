@@ -138,14 +138,13 @@ SurfaceHit disk_hit(const Disk& disk, const Ray& ray, float t) {
   return hit_from_point(point, t, uv, frame.tangent);
 }
 
-SurfaceHit rectangle_hit(const PreparedRectangle& rectangle, float t, float u, float v) {
+void rectangle_hit(const PreparedRectangle& rectangle, float t, float u, float v, SurfaceHit& hit) {
   // Embree's (u, v) can leave [0, 1] by a rounding error for rays through an
   // edge; the point reported must lie on the rectangle, or a ray spawned
   // from a box corner could start just outside the neighbouring face.
   u = std::clamp(u, 0.0f, 1.0f);
   v = std::clamp(v, 0.0f, 1.0f);
   const SurfacePoint point = rectangle_point(rectangle, u, v);
-  SurfaceHit hit;
   hit.t = t;
   hit.position = point.position;
   hit.geometric_normal = point.normal;
@@ -153,6 +152,11 @@ SurfaceHit rectangle_hit(const PreparedRectangle& rectangle, float t, float u, f
   hit.tangent = rectangle.tangent;
   hit.uv = glm::vec2(u, v);
   hit.position_error = point.position_error;
+}
+
+SurfaceHit rectangle_hit(const PreparedRectangle& rectangle, float t, float u, float v) {
+  SurfaceHit hit;
+  rectangle_hit(rectangle, t, u, v, hit);
   return hit;
 }
 
@@ -160,8 +164,8 @@ SurfaceHit rectangle_hit(const Rectangle& rectangle, float t, float u, float v) 
   return rectangle_hit(prepare_rectangle(rectangle), t, u, v);
 }
 
-SurfaceHit triangle_hit(const TriangleMesh& mesh, const PreparedTriangle& prepared, std::size_t triangle,
-                        float t, float b1, float b2) {
+void triangle_hit(const TriangleMesh& mesh, const PreparedTriangle& prepared, std::size_t triangle, float t, float b1,
+                  float b2, SurfaceHit& hit) {
   // Keep the barycentrics inside the triangle (see rectangle_hit).
   b1 = std::max(b1, 0.0f);
   b2 = std::max(b2, 0.0f);
@@ -176,7 +180,6 @@ SurfaceHit triangle_hit(const TriangleMesh& mesh, const PreparedTriangle& prepar
   const std::uint32_t i2 = mesh.indices[3 * triangle + 2];
   const float b0 = 1.0f - b1 - b2;
 
-  SurfaceHit hit;
   hit.t = t;
   hit.position = point.position;
   hit.geometric_normal = point.normal;
@@ -194,6 +197,12 @@ SurfaceHit triangle_hit(const TriangleMesh& mesh, const PreparedTriangle& prepar
   }
   // Without uvs, (u, v) = (b1, b2).
   hit.uv = mesh.uvs.empty() ? glm::vec2(b1, b2) : b0 * mesh.uvs[i0] + b1 * mesh.uvs[i1] + b2 * mesh.uvs[i2];
+}
+
+SurfaceHit triangle_hit(const TriangleMesh& mesh, const PreparedTriangle& prepared, std::size_t triangle,
+                        float t, float b1, float b2) {
+  SurfaceHit hit;
+  triangle_hit(mesh, prepared, triangle, t, b1, b2, hit);
   return hit;
 }
 

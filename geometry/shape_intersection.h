@@ -53,5 +53,12 @@ SurfaceHit triangle_hit(const TriangleMesh& mesh, std::size_t triangle, float t,
 SurfaceHit rectangle_hit(const PreparedRectangle& rectangle, float t, float u, float v);
 SurfaceHit triangle_hit(const TriangleMesh& mesh, const PreparedTriangle& prepared, std::size_t triangle,
                         float t, float b1, float b2);
+// The same written into hit, which must be default-constructed: GeometryScene
+// builds the hit in the optional it returns, since copying a just-written hit
+// costs a store-forwarding stall (its fields stored one by one, loaded 16 bytes
+// at a time).
+void rectangle_hit(const PreparedRectangle& rectangle, float t, float u, float v, SurfaceHit& hit);
+void triangle_hit(const TriangleMesh& mesh, const PreparedTriangle& prepared, std::size_t triangle, float t, float b1,
+                  float b2, SurfaceHit& hit);
 
 }  // namespace candela
