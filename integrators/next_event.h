@@ -50,8 +50,8 @@ struct ShadingPoint {
 Frame shading_frame(const SurfaceHit& hit);
 
 // Draws two sample sets from stream, in this order: the light choice (1-D) and
-// the point on the light (2-D), whether or not the light contributes, so the stream's later dimensions do not depend on
-// the outcome. Counts (and shows the observer) the shadow ray when one is cast;
+// the point on the light (2-D), whether or not the light contributes, so the
+// stream's later dimensions do not depend on the outcome. Counts (and shows the observer) the shadow ray when one is cast;
 // with a hint that knows the answer, no ray is cast (counts.shadow_skipped).
 SampledSpectrum estimate_direct_light(const Scene& scene, const ShadingPoint& point, const SampledWavelengths& lambda,
                                       SampleStream& stream, DirectLightWeighting weighting, RayCounts& counts,

@@ -9,8 +9,10 @@
 
 namespace candela {
 namespace {
-// The sets a scattering vertex draws after begin_vertex (estimate_direct_light's light choice and light point,
-// then the lobe and direction of bsdf.sample), numbered as SampleStream::prefetch counts them.
+// A scattering vertex draws, after begin_vertex and in this order: next-event estimation's light choice (set 1)
+// and light point (2), the BSDF's lobe (3) and direction (4), then roulette (5); numbered as
+// SampleStream::prefetch counts them. A specular vertex skips next-event estimation, so its sets shift down by
+// two and only the light-point prefetch is used (as its direction): slower, never different values.
 constexpr int kLightPointSet = 2, kDirectionSet = 4;
 }  // namespace
 
@@ -41,9 +43,8 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
 
   for (int depth = 0;; ++depth) {
     stream.begin_vertex(depth);  // this vertex's sample sets, whatever the earlier vertices drew
-    // A vertex that scatters draws, in order: next-event estimation's light choice (set 1) and light point (2),
-    // the BSDF's lobe (3) and direction (4), then roulette. The two 2-D sets are computed now, while the ray is
-    // cast, rather than on the critical path after the hit (the same values either way).
+    // The vertex's two 2-D sets are computed now, while the ray is cast, rather than on the critical path after
+    // the hit (the same values either way).
     if (depth < settings_.max_depth) {
       stream.prefetch(kLightPointSet);
       stream.prefetch(kDirectionSet);
