@@ -30,7 +30,9 @@ std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std
 
 // Runs every bad value of every option (four processes at a time) and checks each result; returns how many ran.
 int check_rejected(const std::vector<OptionCase>& options) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("candela_option_range_" + options.front().command);
+  // One directory per test (the tests run in parallel).
+  const fs::path dir = fs::path(testing::TempDir()) /
+                       (std::string("candela_option_range_") + testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::create_directories(dir);
   const std::string cornell = std::string(CANDELA_SOURCE_DIR) + "/scenes/cornell-box.json";
   const std::string office = std::string(CANDELA_SOURCE_DIR) + "/scenes/office.json";

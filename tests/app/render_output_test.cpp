@@ -73,7 +73,7 @@ TEST(RenderOutput, ExrChannelsAttributesAndSpectralConsistency) {
 // error bar (computed as if they were independent) is conservative: the two
 // renders differ by less, and more than 95 % of the pixels have |z| < 2.
 void check_standard_error(const std::string& sampler, double min_fraction, double max_fraction) {
-  const fs::path dir = fs::path(testing::TempDir()) / "candela_render_stderr";
+  const fs::path dir = fs::path(testing::TempDir()) / ("candela_render_stderr_" + sampler);  // one per test: they run in parallel
   fs::create_directories(dir);
   const fs::path scene = dir / "scene.json";
   std::ofstream(scene) << R"({
