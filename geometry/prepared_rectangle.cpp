@@ -11,11 +11,10 @@ PreparedRectangle prepare_rectangle(const Rectangle& r) {
   p.corner = glm::dvec3(r.corner);
   p.edge1 = glm::dvec3(r.edge1);
   p.edge2 = glm::dvec3(r.edge2);
-  const glm::vec3 vertices[4] = {r.corner, r.corner + r.edge1, r.corner + r.edge1 + r.edge2, r.corner + r.edge2};
-  for (int i = 0; i < 4; ++i) {
-    p.vertex[i] = vertices[i];
-    p.abs_vertex[i] = glm::abs(vertices[i]);
-  }
+  p.abs_vertex[0] = glm::abs(p.corner);
+  p.abs_vertex[1] = glm::abs(p.corner + p.edge1);
+  p.abs_vertex[2] = glm::abs(p.corner + p.edge1 + p.edge2);
+  p.abs_vertex[3] = glm::abs(p.corner + p.edge2);
   p.normal = r.normal();
   p.tangent = Frame::from_normal_tangent(p.normal, r.edge1).tangent;
   p.area = r.area();

@@ -15,8 +15,8 @@ namespace candela {
 
 struct PreparedRectangle {
   glm::dvec3 corner{0.0}, edge1{1.0, 0.0, 0.0}, edge2{0.0, 1.0, 0.0};  // the rectangle in double
-  // The quad Embree traces, (v0 v1 v2 v3) = (c, c+e1, c+e1+e2, c+e2) in float, and each |v_i|.
-  glm::vec3 vertex[4] = {}, abs_vertex[4] = {};
+  // |v_i| of the quad Embree traces, (v0 v1 v2 v3) = (c, c+e1, c+e1+e2, c+e2), in double.
+  glm::dvec3 abs_vertex[4] = {};
   glm::vec3 normal{0.0f, 0.0f, 1.0f};   // Rectangle::normal()
   glm::vec3 tangent{1.0f, 0.0f, 0.0f};  // edge1 made orthogonal to normal (Frame::from_normal_tangent)
   double area = 1.0;                    // Rectangle::area(), m^2

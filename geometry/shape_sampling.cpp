@@ -116,7 +116,7 @@ float area_to_solid_angle_pdf(float pdf_area, const glm::vec3& ref, const glm::v
 }
 
 AreaSample sample_area(const PreparedRectangle& rectangle, glm::vec2 u) {
-  return area_sample(rectangle_point(rectangle, u.x, u.y), rectangle.pdf_area);
+  return area_sample(rectangle_point(rectangle, u.x, u.y), rectangle.pdf_area);  // float -> double -> float: exact
 }
 
 AreaSample sample_area(const Rectangle& rectangle, glm::vec2 u) {

@@ -19,63 +19,53 @@ float analytic_error(const glm::vec3& p) {
 
 // |v| per component with std::fabs (a mask, where glm::abs compares and
 // branches per component); the same values, up to the sign of a zero.
-glm::vec3 fabs3(const glm::vec3& v) { return {std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}; }
+glm::dvec3 fabs3(const glm::dvec3& v) { return {std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}; }
 
 // gamma_7 |sum_i |w_i| |v_i|| for a point interpolated from float vertices.
-float interpolated_error(const glm::vec3& weighted_abs_sum) {
-  return gamma_bound(7) * glm::length(weighted_abs_sum);
-}
-
-// A float barycentric combination can round past the triangle's bounding box (b0 x0 + b1 x1 with x0 = x1
-// need not give x0), which the exact point never leaves: a point on a box's edge would then lie just outside
-// the neighbouring face, and a ray spawned there could leak out. Clamping to the box moves the point toward
-// the exact one on every axis, so the bound still holds.
-glm::vec3 within_bounds(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
-  return glm::clamp(p, glm::min(glm::min(a, b), c), glm::max(glm::max(a, b), c));
+float interpolated_error(const glm::dvec3& weighted_abs_sum) {
+  return gamma_bound(7) * static_cast<float>(glm::length(weighted_abs_sum));
 }
 }  // namespace
 
-SurfacePoint rectangle_point(const PreparedRectangle& r, float u, float v) {
-  // Embree splits the quad (v0 v1 v2 v3) = (c, c+e1, c+e1+e2, c+e2) into the triangles (v0, v1, v3) and
-  // (v2, v3, v1); the point is interpolated over the float vertices of the one hit, as the bound assumes.
-  const glm::vec3* q = r.vertex;
-  const glm::vec3* a = r.abs_vertex;
-  glm::vec3 p, weighted;
-  if (u + v <= 1.0f) {
-    const float b0 = 1.0f - u - v;
-    p = within_bounds(b0 * q[0] + u * q[1] + v * q[3], q[0], q[1], q[3]);
-    weighted = std::abs(b0) * a[0] + std::abs(u) * a[1] + std::abs(v) * a[3];
+SurfacePoint rectangle_point(const PreparedRectangle& r, double u, double v) {
+  const glm::dvec3 p = r.corner + u * r.edge1 + v * r.edge2;
+  // Embree splits the quad (v0 v1 v2 v3) = (c, c+e1, c+e1+e2, c+e2) into the
+  // triangles (v0, v1, v3) and (v2, v3, v1); weight the vertices of the one hit.
+  const glm::dvec3* a = r.abs_vertex;
+  glm::dvec3 weighted;
+  if (u + v <= 1.0) {
+    weighted = std::abs(1.0 - u - v) * a[0] + std::abs(u) * a[1] + std::abs(v) * a[3];
   } else {
-    const float b2 = u + v - 1.0f, b3 = 1.0f - u, b1 = 1.0f - v;
-    p = within_bounds(b2 * q[2] + b3 * q[3] + b1 * q[1], q[2], q[3], q[1]);
-    weighted = std::abs(b2) * a[2] + std::abs(b3) * a[3] + std::abs(b1) * a[1];
+    weighted = std::abs(u + v - 1.0) * a[2] + std::abs(1.0 - u) * a[3] + std::abs(1.0 - v) * a[1];
   }
   SurfacePoint out;
-  out.position = p;
+  out.position = glm::vec3(p);
   out.normal = r.normal;
   out.position_error = interpolated_error(weighted);
   return out;
 }
 
-SurfacePoint rectangle_point(const Rectangle& r, float u, float v) {
+SurfacePoint rectangle_point(const Rectangle& r, double u, double v) {
   return rectangle_point(prepare_rectangle(r), u, v);
 }
 
-SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, float b1, float b2,
+SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, double b1, double b2,
                             const glm::vec3& unit_normal) {
-  const glm::vec3& p0 = mesh.positions[mesh.indices[3 * triangle]];
-  const glm::vec3& p1 = mesh.positions[mesh.indices[3 * triangle + 1]];
-  const glm::vec3& p2 = mesh.positions[mesh.indices[3 * triangle + 2]];
-  const float b0 = 1.0f - b1 - b2;
+  const glm::dvec3 p0(mesh.positions[mesh.indices[3 * triangle]]);
+  const glm::dvec3 p1(mesh.positions[mesh.indices[3 * triangle + 1]]);
+  const glm::dvec3 p2(mesh.positions[mesh.indices[3 * triangle + 2]]);
+  const double b0 = 1.0 - b1 - b2;
+  const glm::dvec3 p = b0 * p0 + b1 * p1 + b2 * p2;
+  const glm::dvec3 weighted =
+      std::abs(b0) * fabs3(p0) + std::abs(b1) * fabs3(p1) + std::abs(b2) * fabs3(p2);
   SurfacePoint out;
-  out.position = within_bounds(b0 * p0 + b1 * p1 + b2 * p2, p0, p1, p2);
+  out.position = glm::vec3(p);
   out.normal = unit_normal;
-  out.position_error =
-      interpolated_error(std::abs(b0) * fabs3(p0) + std::abs(b1) * fabs3(p1) + std::abs(b2) * fabs3(p2));
+  out.position_error = interpolated_error(weighted);
   return out;
 }
 
-SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, float b1, float b2) {
+SurfacePoint triangle_point(const TriangleMesh& mesh, std::size_t triangle, double b1, double b2) {
   return triangle_point(mesh, triangle, b1, b2, glm::vec3(glm::normalize(mesh.triangle_cross(triangle))));
 }
 

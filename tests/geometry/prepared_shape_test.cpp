@@ -26,13 +26,11 @@ TEST(geometry_PreparedShape, RectangleMatchesItsDefinition) {
   EXPECT_EQ(p.tangent, Frame::from_normal_tangent(r.normal(), r.edge1).tangent);
   EXPECT_NEAR(glm::length(p.tangent), 1.0f, 1e-6f);
   EXPECT_NEAR(glm::dot(p.tangent, p.normal), 0.0f, 1e-6f);
-  // The float quad that GeometryScene gives Embree, and its magnitudes.
-  const glm::vec3 c = r.corner, e1 = r.edge1, e2 = r.edge2;
-  const glm::vec3 quad[4] = {c, c + e1, c + e1 + e2, c + e2};
-  for (int i = 0; i < 4; ++i) {
-    EXPECT_EQ(p.vertex[i], quad[i]);
-    EXPECT_EQ(p.abs_vertex[i], glm::abs(quad[i]));
-  }
+  const glm::dvec3 c(r.corner), e1(r.edge1), e2(r.edge2);
+  EXPECT_EQ(p.abs_vertex[0], glm::abs(c));
+  EXPECT_EQ(p.abs_vertex[1], glm::abs(c + e1));
+  EXPECT_EQ(p.abs_vertex[2], glm::abs(c + e1 + e2));
+  EXPECT_EQ(p.abs_vertex[3], glm::abs(c + e2));
   // Samples and hits carry the prepared normal and density.
   const AreaSample s = sample_area(p, {0.3f, 0.8f});
   EXPECT_EQ(s.normal, p.normal);

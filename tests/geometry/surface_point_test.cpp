@@ -1,5 +1,7 @@
-// Points on triangles and rectangles are interpolated in float: each stays within its position_error of the
-// exact plane through the float vertices and inside their bounding box, also far from the origin and on edges.
+// Points on triangles and rectangles stay within their position_error of the exact plane and inside the bounding
+// box of the triangle they lie on (for a rectangle, of its exact vertices, up to the final rounding to float),
+// also far from the origin and on edges: a point past an edge of a box's face would lie outside the
+// neighbouring face.
 
 #include "geometry/surface_point.h"
 
@@ -74,11 +76,22 @@ TEST_P(geometry_SurfacePoint, TrianglePointsAreWithinTheirBoundOfThePlaneAndInsi
   EXPECT_LT(worst, 1.0);
 }
 
-TEST_P(geometry_SurfacePoint, RectanglePointsAreWithinTheirBoundOfThePlaneAndInsideTheQuadTriangle) {
+TEST_P(geometry_SurfacePoint, RectanglePointsAreWithinTheirBoundOfThePlaneAndInsideTheirTriangleBox) {
   const glm::vec3 o = GetParam();
   const Rectangle r{o + glm::vec3(0.3f, -1.7f, 2.1f), {0.4f, 0.1f, -0.2f}, {-0.05f, 0.3f, 0.25f}};
   const PreparedRectangle prepared = prepare_rectangle(r);
-  const glm::vec3* q = prepared.vertex;
+  const glm::dvec3 c(r.corner), e1(r.edge1), e2(r.edge2);
+  const glm::dvec3 q[4] = {c, c + e1, c + e1 + e2, c + e2};  // exact
+  // The box of three exact vertices, widened to the floats just outside it.
+  const auto in_rounded_box = [](const glm::vec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& d) {
+    for (int i = 0; i < 3; ++i) {
+      const double lo = std::min({a[i], b[i], d[i]}), hi = std::max({a[i], b[i], d[i]});
+      const float flo = std::nextafter(static_cast<float>(lo), -INFINITY);
+      const float fhi = std::nextafter(static_cast<float>(hi), INFINITY);
+      if (p[i] < flo || p[i] > fhi) return false;
+    }
+    return true;
+  };
   test::TestRandom rng(12);
   int far = 0, outside = 0;
   for (int i = 0; i < 20000; ++i) {
@@ -87,9 +100,10 @@ TEST_P(geometry_SurfacePoint, RectanglePointsAreWithinTheirBoundOfThePlaneAndIns
     if (i % 7 < 3) uv = glm::vec2(1.0f) - uv;
     const SurfacePoint p = rectangle_point(prepared, uv.x, uv.y);
     const bool first = uv.x + uv.y <= 1.0f;  // Embree's split: (v0, v1, v3) and (v2, v3, v1)
-    const glm::vec3 &a = first ? q[0] : q[2], &b = q[1], &c = q[3];
-    far += plane_distance(p.position, a, b, c) > p.position_error;
-    outside += !in_box(p.position, a, b, c);
+    const glm::dvec3 &a = first ? q[0] : q[2], &b = q[1], &d = q[3];
+    const glm::dvec3 n = glm::normalize(glm::cross(b - a, d - a));
+    far += std::abs(glm::dot(glm::dvec3(p.position) - a, n)) > p.position_error;
+    outside += !in_rounded_box(p.position, a, b, d);
   }
   EXPECT_EQ(far, 0);
   EXPECT_EQ(outside, 0);
