@@ -33,29 +33,6 @@ glm::vec3 offset_ray_origin(const glm::vec3& p, const glm::vec3& ng, const glm::
   return out;
 }
 
-glm::vec3 offset_ray_origin(const glm::vec3& p, const glm::vec3& ng, float position_error,
-                            const glm::vec3& w) {
-  const glm::vec3 n = glm::dot(ng, w) < 0.0f ? -ng : ng;
-  glm::vec3 out = p + position_error * n;
-  // Round away: the sum above may have rounded back toward the surface.
-  for (int axis = 0; axis < 3; ++axis) {
-    if (n[axis] > 0.0f) {
-      out[axis] = next_float_up(out[axis]);
-    } else if (n[axis] < 0.0f) {
-      out[axis] = next_float_down(out[axis]);
-    }
-  }
-  return out;
-}
-
-Ray spawn_ray(const SurfaceHit& from, const glm::vec3& direction) {
-  Ray ray;
-  ray.origin =
-      offset_ray_origin(from.position, from.geometric_normal, from.position_error, direction);
-  ray.direction = direction;
-  return ray;
-}
-
 namespace {
 Ray ray_between(const glm::vec3& origin, const glm::vec3& end, const glm::vec3& fallback) {
   const glm::vec3 d = end - origin;

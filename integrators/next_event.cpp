@@ -6,16 +6,6 @@
 
 namespace candela {
 
-Frame shading_frame(const SurfaceHit& hit) {
-  const glm::vec3& n = hit.shading_normal;
-  const glm::vec3& t = hit.tangent;
-  constexpr float kTolerance = 1e-6f;  // a few float ulps of 1
-  const float nn = glm::dot(n, n), tt = glm::dot(t, t), nt = glm::dot(n, t);
-  if (std::abs(nn - 1.0f) <= kTolerance && std::abs(tt - 1.0f) <= kTolerance && std::abs(nt) <= kTolerance)
-    return Frame{t, glm::cross(n, t), n};
-  return Frame::from_shading(n, hit.geometric_normal, t);
-}
-
 SampledSpectrum estimate_direct_light(const Scene& scene, const ShadingPoint& point, const SampledWavelengths& lambda,
                                       SampleStream& stream, DirectLightWeighting weighting, RayCounts& counts,
                                       RayObserver* observer, const VisibilityHint* hint) {

@@ -8,8 +8,11 @@
 // The estimate is f(wo, wi) |cos(wi)| L_i w / (P(light) pdf(wi)), in the radiance
 // units of the lights (W m^-2 sr^-1 nm^-1 per unit throughput).
 
+#include <cmath>
 #include <cstddef>
 #include <optional>
+
+#include <glm/geometric.hpp>
 
 #include "geometry/frame.h"
 #include "geometry/surface_hit.h"
@@ -46,8 +49,17 @@ struct ShadingPoint {
 };
 
 // The shading frame at a hit (unit shading normal and tangent taken as they
-// are; anything else repaired by Frame::from_shading).
-Frame shading_frame(const SurfaceHit& hit);
+// are; anything else repaired by Frame::from_shading). Inline: returned through memory, the frame's float
+// stores were read back as wider loads before they retired, a stall at every vertex.
+inline Frame shading_frame(const SurfaceHit& hit) {
+  const glm::vec3& n = hit.shading_normal;
+  const glm::vec3& t = hit.tangent;
+  constexpr float kTolerance = 1e-6f;  // a few float ulps of 1
+  const float nn = glm::dot(n, n), tt = glm::dot(t, t), nt = glm::dot(n, t);
+  if (std::abs(nn - 1.0f) <= kTolerance && std::abs(tt - 1.0f) <= kTolerance && std::abs(nt) <= kTolerance)
+    return Frame{t, glm::cross(n, t), n};
+  return Frame::from_shading(n, hit.geometric_normal, t);
+}
 
 // Draws two sample sets from stream, in this order: the light choice (1-D) and
 // the point on the light (2-D), whether or not the light contributes, so the
