@@ -18,7 +18,6 @@
 #include <glm/vec3.hpp>
 
 #include "geometry/float_rounding.h"
-
 #include "geometry/ray.h"
 #include "geometry/surface_hit.h"
 
