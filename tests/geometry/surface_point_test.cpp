@@ -18,9 +18,9 @@ namespace candela {
 namespace {
 
 // Distance of p from the plane through a, b, c, in double.
-double plane_distance(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
-  const glm::dvec3 n = glm::normalize(glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a)));
-  return std::abs(glm::dot(glm::dvec3(p) - glm::dvec3(a), n));
+double plane_distance(const glm::vec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+  return std::abs(glm::dot(glm::dvec3(p) - a, n));
 }
 
 bool in_box(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
@@ -62,18 +62,14 @@ TEST_P(geometry_SurfacePoint, TrianglePointsAreWithinTheirBoundOfThePlaneAndInsi
   const auto& v = mesh.positions;
   test::TestRandom rng(11);
   int far = 0, outside = 0;
-  double worst = 0.0;  // the largest distance as a fraction of the bound
   for (int i = 0; i < 20000; ++i) {
     const glm::vec2 b = barycentrics(rng, i);
     const SurfacePoint p = triangle_point(mesh, 0, b.x, b.y);
-    const double d = plane_distance(p.position, v[0], v[1], v[2]);
-    worst = std::max(worst, d / p.position_error);
-    far += d > p.position_error;
+    far += plane_distance(p.position, v[0], v[1], v[2]) > p.position_error;
     outside += !in_box(p.position, v[0], v[1], v[2]);
   }
   EXPECT_EQ(far, 0);
   EXPECT_EQ(outside, 0);
-  EXPECT_LT(worst, 1.0);
 }
 
 TEST_P(geometry_SurfacePoint, RectanglePointsAreWithinTheirBoundOfThePlaneAndInsideTheirTriangleBox) {
@@ -101,8 +97,7 @@ TEST_P(geometry_SurfacePoint, RectanglePointsAreWithinTheirBoundOfThePlaneAndIns
     const SurfacePoint p = rectangle_point(prepared, uv.x, uv.y);
     const bool first = uv.x + uv.y <= 1.0f;  // Embree's split: (v0, v1, v3) and (v2, v3, v1)
     const glm::dvec3 &a = first ? q[0] : q[2], &b = q[1], &d = q[3];
-    const glm::dvec3 n = glm::normalize(glm::cross(b - a, d - a));
-    far += std::abs(glm::dot(glm::dvec3(p.position) - a, n)) > p.position_error;
+    far += plane_distance(p.position, a, b, d) > p.position_error;
     outside += !in_rounded_box(p.position, a, b, d);
   }
   EXPECT_EQ(far, 0);
