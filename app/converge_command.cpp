@@ -28,6 +28,7 @@
 #include "imaging/atomic_file.h"
 #include "integrators/integrator_plan.h"
 #include "integrators/renderer.h"
+#include "integrators/scene_camera.h"
 #include "integrators/unsampled_light_check.h"
 #include "scenes/scene_error.h"
 #include "scenes/gltf_default_scene.h"
@@ -214,7 +215,7 @@ void converge_probes(const Context& c, const std::string& name, const Integrator
 // Image rows: one growing render, compared with the reference after the passes that reach a checkpoint.
 void converge_image(const Context& c, const std::string& name, const Integrator& integrator, const ReferenceImage& ref) {
   const auto& cam = *c.d.camera;
-  const PerspectiveCamera camera(cam.position, cam.look_at, cam.up, cam.fov_deg, cam.width, cam.height);
+  const Camera camera = scene_camera(cam);
   RenderSettingsResolved settings;
   settings.spp = 1 << 30;
   settings.tracer.max_depth = c.d.render.max_depth;

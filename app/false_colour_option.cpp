@@ -76,7 +76,7 @@ std::optional<FalseColourPlan> plan_false_colour(const FalseColourRequest& r) {
 }
 
 void write_false_colour(const FalseColourPlan& plan, const Scene& scene, const SceneDescription& d,
-                        const PerspectiveCamera& camera, const XyzImage& image, const RenderSettingsResolved& settings) {
+                        const Camera& camera, const XyzImage& image, const RenderSettingsResolved& settings) {
   const int w = camera.width(), h = camera.height();
   const bool lux = plan.quantity == FalseColourPlan::Quantity::illuminance;
   std::vector<double> values;
@@ -118,7 +118,7 @@ void write_false_colour(const FalseColourPlan& plan, const Scene& scene, const S
       for (const auto& pt : r.points) {
         ++total;
         glm::vec2 film;
-        if (!camera.project(pt.position - camera.position(), film)) continue;
+        if (!camera.project(pt.position, film)) continue;
         if (film.x < 0.0f || film.y < 0.0f || film.x >= static_cast<float>(w) || film.y >= static_cast<float>(h)) continue;
         marks.push_back({film.x, film.y, legend_number(pt.photopic.mean())});
         ++shown;

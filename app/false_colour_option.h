@@ -51,6 +51,6 @@ std::optional<FalseColourPlan> plan_false_colour(const FalseColourRequest& reque
 // Computes what the picture shows (for illuminance: settings.spp samples per pixel with the render's seed and
 // threads), draws it and writes it (the final name appears only when complete). Progress goes to stderr.
 void write_false_colour(const FalseColourPlan& plan, const Scene& scene, const SceneDescription& description,
-                        const PerspectiveCamera& camera, const XyzImage& image, const RenderSettingsResolved& settings);
+                        const Camera& camera, const XyzImage& image, const RenderSettingsResolved& settings);
 
 }  // namespace candela

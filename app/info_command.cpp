@@ -190,8 +190,14 @@ nlohmann::json describe(const SceneDescription& d, const Scene& scene) {
   j["total_luminous_flux_lm"] = total_flux;
   j["has_specular_surfaces"] = scene.has_specular();
   j["has_dispersive_materials"] = scene.has_dispersion();
-  j["camera"] = d.camera ? nlohmann::json{{"resolution", {d.camera->width, d.camera->height}}, {"fov_deg", d.camera->fov_deg}}
-                         : nlohmann::json(nullptr);
+  if (!d.camera)
+    j["camera"] = nullptr;
+  else if (d.camera->orthographic)
+    j["camera"] = {{"resolution", {d.camera->width, d.camera->height}}, {"projection", "orthographic"},
+                   {"view_height_m", d.camera->view_height}};
+  else
+    j["camera"] = {{"resolution", {d.camera->width, d.camera->height}}, {"projection", "perspective"},
+                   {"fov_deg", d.camera->fov_deg}};
   j["render"] = {{"spp", d.render.spp}, {"max_depth", d.render.max_depth}, {"seed", d.render.seed}, {"sampler", d.render.sampler},
                  {"wavelengths", to_string(d.render.wavelengths)}};
   const WavelengthDistribution& wl = scene.wavelengths();

@@ -28,6 +28,7 @@
 #include "app/stop_signals.h"
 #include "app/part_option.h"
 #include "integrators/renderer.h"
+#include "integrators/scene_camera.h"
 #include "integrators/sppm_integrator.h"
 #include "integrators/unsampled_light_check.h"
 #include "scenes/gltf_default_scene.h"
@@ -130,9 +131,9 @@ int run(const RenderOptions& opt, const StopSignals& signals) {
   const auto scene = Scene::build(d, opt.light_selection == "uniform" ? LightSelection::uniform : LightSelection::power);
   for (const auto& w : scene->warnings()) std::cerr << "candela render: warning: " << w << "\n";
   const auto& c = *d.camera;
-  const PerspectiveCamera camera = [&] {
+  const Camera camera = [&] {
     try {
-      return PerspectiveCamera(c.position, c.look_at, c.up, c.fov_deg, c.width, c.height);
+      return scene_camera(c);
     } catch (const std::invalid_argument& e) {  // the loader rejects these with the key; this names the file
       throw SceneError(d.file + ": " + e.what());
     }

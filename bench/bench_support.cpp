@@ -26,7 +26,7 @@ CornellBox prepared(SceneDescription d) {
   auto scene = Scene::build(d);
   const auto& c = *d.camera;
   const int height = std::max(1, static_cast<int>(static_cast<double>(kSize) * c.height / c.width + 0.5));
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, kSize, height);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, kSize, height);
   return {std::move(d), std::move(scene), camera};
 }
 

@@ -27,7 +27,7 @@ inline constexpr std::uint64_t kSeed = 0;
 struct CornellBox {
   SceneDescription description;
   std::unique_ptr<Scene> scene;
-  PerspectiveCamera camera;
+  Camera camera;
 };
 
 // Built once (thread-safe), then read-only.

@@ -93,7 +93,7 @@ struct Setup {
   std::string name;
   SceneDescription description;
   std::unique_ptr<Scene> scene;
-  PerspectiveCamera camera;
+  Camera camera;
 };
 
 Setup setup(const std::string& name, int size) {
@@ -104,7 +104,7 @@ Setup setup(const std::string& name, int size) {
   c.width = size;
   c.height = std::max(1, static_cast<int>(size * aspect + 0.5));
   auto scene = Scene::build(d);
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, c.width, c.height);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, c.width, c.height);
   return {name, std::move(d), std::move(scene), camera};
 }
 

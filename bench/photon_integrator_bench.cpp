@@ -101,7 +101,7 @@ void cornell_pass(benchmark::State& state, bool shadow_photons) {
   s.shadow_photons = shadow_photons;
   const PhotonIntegrator integrator(*box.scene, s, false, true);
   const auto& c = *box.description.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, 128, 128);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, 128, 128);
   RenderSettingsResolved r;
   r.spp = 1;
   RenderStats stats;

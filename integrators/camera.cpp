@@ -7,9 +7,12 @@
 
 namespace candela {
 
-PerspectiveCamera::PerspectiveCamera(glm::vec3 position, glm::vec3 look_at, glm::vec3 up, float fov, int width,
-                                     int height)
-    : position_(position), width_(width), height_(height) {
+Camera::Camera(Projection projection, glm::vec3 position, glm::vec3 look_at, glm::vec3 up, int width, int height)
+    : projection_(projection),
+      position_(position),
+      aspect_(static_cast<float>(width) / static_cast<float>(height)),
+      width_(width),
+      height_(height) {
   const glm::vec3 f = look_at - position;
   if (!(glm::length(f) > 0.0f)) throw std::invalid_argument("camera: look_at equals position");
   forward_ = glm::normalize(f);
@@ -17,24 +20,33 @@ PerspectiveCamera::PerspectiveCamera(glm::vec3 position, glm::vec3 look_at, glm:
   if (!(glm::length(r) > 1e-6f * glm::length(up))) throw std::invalid_argument("camera: up is parallel to the view direction");
   right_ = glm::normalize(r);
   up_ = glm::cross(right_, forward_);
-  if (!(fov > 0.0f && fov < 180.0f)) throw std::invalid_argument("camera: fov must be in (0, 180) degrees");
   if (width <= 0 || height <= 0) throw std::invalid_argument("camera: resolution must be positive");
-  tan_half_fov_ = std::tan(0.5f * fov * std::numbers::pi_v<float> / 180.0f);
 }
 
-CameraRay PerspectiveCamera::generate_ray(const glm::vec2& film) const {
-  const float aspect = static_cast<float>(width_) / static_cast<float>(height_);
-  const float sx = (2.0f * film.x / static_cast<float>(width_) - 1.0f) * tan_half_fov_ * aspect;
-  const float sy = (1.0f - 2.0f * film.y / static_cast<float>(height_)) * tan_half_fov_;
-  return {position_, glm::normalize(forward_ + sx * right_ + sy * up_)};
+Camera::Camera(glm::vec3 position, glm::vec3 look_at, glm::vec3 up, float fov, int width, int height)
+    : Camera(Projection::perspective, position, look_at, up, width, height) {
+  if (!(fov > 0.0f && fov < 180.0f)) throw std::invalid_argument("camera: fov must be in (0, 180) degrees");
+  half_height_ = std::tan(0.5f * fov * std::numbers::pi_v<float> / 180.0f);
 }
 
-bool PerspectiveCamera::project(const glm::vec3& d, glm::vec2& film) const {
+Camera Camera::orthographic(glm::vec3 position, glm::vec3 look_at, glm::vec3 up, float view_height, int width,
+                            int height) {
+  Camera c(Projection::orthographic, position, look_at, up, width, height);
+  if (!(std::isfinite(view_height) && view_height > 0.0f))
+    throw std::invalid_argument("camera: view_height must be a finite length > 0");
+  c.half_height_ = 0.5f * view_height;
+  c.pixel_size_ = view_height / static_cast<float>(height);
+  return c;
+}
+
+bool Camera::project(const glm::vec3& point, glm::vec2& film) const {
+  const glm::vec3 d = point - position_;
   const float z = glm::dot(d, forward_);
   if (!(z > 0.0f)) return false;
-  const float aspect = static_cast<float>(width_) / static_cast<float>(height_);
-  const float sx = glm::dot(d, right_) / z / (tan_half_fov_ * aspect);
-  const float sy = glm::dot(d, up_) / z / tan_half_fov_;
+  // The film's half extents at the point's depth, in metres.
+  const float depth = projection_ == Projection::orthographic ? 1.0f : z;
+  const float sx = glm::dot(d, right_) / (depth * half_height_ * aspect_);
+  const float sy = glm::dot(d, up_) / (depth * half_height_);
   film = {(sx + 1.0f) * 0.5f * static_cast<float>(width_), (1.0f - sy) * 0.5f * static_cast<float>(height_)};
   return true;
 }

@@ -1,7 +1,10 @@
 #pragma once
-// A pinhole perspective camera: position, look-at point, up vector, vertical
-// field of view (degrees) and resolution. Pixel (0, 0) is the top-left.
+// The camera: a pinhole perspective projection (vertical field of view in degrees) or an orthographic one
+// (vertical extent of the view in metres: plans and elevations), both placed by position, look-at point and up
+// vector, at a resolution. Pixel (0, 0) is the top-left. No clipping planes: every ray starts at the camera's
+// position (perspective) or on the plane through it facing the view direction (orthographic).
 
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -12,25 +15,44 @@ struct CameraRay {
   glm::vec3 direction;  // unit
 };
 
-class PerspectiveCamera {
+enum class Projection { perspective, orthographic };
+
+class Camera {
  public:
-  // Throws std::invalid_argument for a degenerate setup (look_at == position,
-  // up parallel to the view direction, fov outside (0, 180), empty resolution).
-  PerspectiveCamera(glm::vec3 position, glm::vec3 look_at, glm::vec3 up, float vertical_fov_deg, int width,
-                    int height);
+  // A perspective camera. Throws std::invalid_argument for a degenerate setup (look_at == position, up parallel to
+  // the view direction, fov outside (0, 180), empty resolution).
+  Camera(glm::vec3 position, glm::vec3 look_at, glm::vec3 up, float vertical_fov_deg, int width, int height);
+  // An orthographic camera whose view is view_height metres high (and view_height * width / height wide), centred
+  // on the line through position along the view direction. Throws as above, and for view_height not finite and > 0.
+  static Camera orthographic(glm::vec3 position, glm::vec3 look_at, glm::vec3 up, float view_height, int width,
+                             int height);
 
-  // A ray through film position (x, y) in pixels (continuous; x + 0.5 is a pixel centre).
-  CameraRay generate_ray(const glm::vec2& film) const;
-  // The film position a world direction from the camera projects to (for tests); false if behind.
-  bool project(const glm::vec3& direction, glm::vec2& film) const;
+  // A ray through film position (x, y) in pixels (continuous; x + 0.5 is a pixel centre). Inline: once per sample.
+  CameraRay generate_ray(const glm::vec2& film) const {
+    const float sx = (2.0f * film.x / static_cast<float>(width_) - 1.0f) * half_height_ * aspect_;
+    const float sy = (1.0f - 2.0f * film.y / static_cast<float>(height_)) * half_height_;
+    if (projection_ == Projection::orthographic) return {position_ + sx * right_ + sy * up_, forward_};
+    return {position_, glm::normalize(forward_ + sx * right_ + sy * up_)};
+  }
+  // The film position a world point projects to (for overlays and tests); false if it is behind the camera.
+  bool project(const glm::vec3& point, glm::vec2& film) const;
 
+  Projection projection() const { return projection_; }
   int width() const { return width_; }
   int height() const { return height_; }
   const glm::vec3& position() const { return position_; }
+  // Orthographic: the width and height of one pixel's footprint in metres (square pixels: view_height / height).
+  float pixel_size() const { return pixel_size_; }
 
  private:
+  Camera(Projection projection, glm::vec3 position, glm::vec3 look_at, glm::vec3 up, int width, int height);
+
+  Projection projection_;
   glm::vec3 position_, forward_, right_, up_;
-  float tan_half_fov_;
+  // Half the view's height: in metres (orthographic), or at unit distance (perspective: tan(fov / 2)).
+  float half_height_ = 0.0f;
+  float aspect_;  // width / height
+  float pixel_size_ = 0.0f;  // orthographic
   int width_, height_;
 };
 

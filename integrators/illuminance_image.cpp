@@ -48,7 +48,7 @@ std::optional<VisiblePoint> first_diffuse_hit(const Scene& scene, Ray ray, int m
 
 }  // namespace
 
-IlluminanceImage render_illuminance_image(const Scene& scene, const PerspectiveCamera& camera,
+IlluminanceImage render_illuminance_image(const Scene& scene, const Camera& camera,
                                           const IlluminanceImageSettings& settings) {
   if (settings.samples < 1) throw std::invalid_argument("illuminance image: expected at least 1 sample per pixel");
   const int w = camera.width(), h = camera.height();

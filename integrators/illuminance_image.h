@@ -46,7 +46,7 @@ struct IlluminanceImage {
 };
 
 // Deterministic for a seed, whatever the thread count. Throws std::invalid_argument unless settings.samples >= 1.
-IlluminanceImage render_illuminance_image(const Scene& scene, const PerspectiveCamera& camera,
+IlluminanceImage render_illuminance_image(const Scene& scene, const Camera& camera,
                                           const IlluminanceImageSettings& settings);
 
 }  // namespace candela

@@ -49,7 +49,7 @@ class Integrator {
 
   // Accumulates the image into film (which must match the camera's size).
   // settings.tracer is the path tracer's; other integrators use their own.
-  virtual RenderStats render(const PerspectiveCamera& camera, const RenderSettingsResolved& settings, Film& film,
+  virtual RenderStats render(const Camera& camera, const RenderSettingsResolved& settings, Film& film,
                              const RenderControl& control) const = 0;
   // Estimates every probe to the stopping rule of settings (samples are
   // passes for a pass-based integrator).

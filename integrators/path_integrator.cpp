@@ -26,7 +26,7 @@ std::string PathIntegrator::error_meaning() const {
   return "standard error of the mean of independent, unbiased samples";
 }
 
-RenderStats PathIntegrator::render(const PerspectiveCamera& camera, const RenderSettingsResolved& settings, Film& film,
+RenderStats PathIntegrator::render(const Camera& camera, const RenderSettingsResolved& settings, Film& film,
                                    const RenderControl& control) const {
   RenderSettingsResolved s = settings;
   s.tracer = settings_;

@@ -184,7 +184,7 @@ SampledSpectrum PhotonIntegrator::radiance(const PassMaps& maps, Ray ray, Sample
   return L;
 }
 
-RenderStats PhotonIntegrator::render(const PerspectiveCamera& camera, const RenderSettingsResolved& settings,
+RenderStats PhotonIntegrator::render(const Camera& camera, const RenderSettingsResolved& settings,
                                      Film& film, const RenderControl& control) const {
   const auto start = Clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };

@@ -11,7 +11,7 @@
 
 namespace candela {
 
-RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, const RenderSettingsResolved& settings,
+RenderStats render_image(const Scene& scene, const Camera& camera, const RenderSettingsResolved& settings,
                          Film& film, const RenderControl& control) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();

@@ -48,7 +48,7 @@ struct RenderSettingsResolved {
   int threads = 0;  // 0: all cores
 };
 
-RenderStats render_image(const Scene& scene, const PerspectiveCamera& camera, const RenderSettingsResolved& settings,
+RenderStats render_image(const Scene& scene, const Camera& camera, const RenderSettingsResolved& settings,
                          Film& film, const RenderControl& control);
 
 }  // namespace candela

@@ -247,7 +247,7 @@ std::string SppmIntegrator::error_meaning() const {
          "radius as the passes go on but is not included; probes report a bias estimate beside it)";
 }
 
-RenderStats SppmIntegrator::render(const PerspectiveCamera& camera, const RenderSettingsResolved& settings, Film& film,
+RenderStats SppmIntegrator::render(const Camera& camera, const RenderSettingsResolved& settings, Film& film,
                                    const RenderControl& control) const {
   const auto start = Clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
@@ -257,7 +257,8 @@ RenderStats SppmIntegrator::render(const PerspectiveCamera& camera, const Render
   const int w = camera.width(), h = camera.height();
   const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   const std::uint64_t photons = settings_.photons ? settings_.photons : std::max<std::uint64_t>(pixels, 10000);
-  // The angle one pixel subtends at the image centre.
+  // The angle one pixel subtends at the image centre (perspective), or its width (orthographic: parallel rays).
+  const bool orthographic = camera.projection() == Projection::orthographic;
   const glm::vec2 centre(0.5f * static_cast<float>(w), 0.5f * static_cast<float>(h));
   const float pixel_angle = std::acos(std::clamp(
       glm::dot(camera.generate_ray(centre).direction, camera.generate_ray(centre + glm::vec2(1.0f, 0.0f)).direction),
@@ -294,7 +295,8 @@ RenderStats SppmIntegrator::render(const PerspectiveCamera& camera, const Render
         s.visible = -1;
         points.radii[p] = 0.0f;
         if (t.found) {
-          const float radius = settings_.initial_radius_pixels * pixel_angle * t.distance * scale;
+          const float radius = orthographic ? settings_.initial_radius_pixels * camera.pixel_size() * scale
+                                            : settings_.initial_radius_pixels * pixel_angle * t.distance * scale;
           if (radius > 0.0f) {
             s.visible = static_cast<std::int32_t>(p);
             s.weight = t.weight;

@@ -47,7 +47,7 @@ class SppmIntegrator final : public Integrator {
   std::string summary() const override;
   std::vector<IntegratorParameter> parameters() const override;
   std::string error_meaning() const override;
-  RenderStats render(const PerspectiveCamera& camera, const RenderSettingsResolved& settings, Film& film,
+  RenderStats render(const Camera& camera, const RenderSettingsResolved& settings, Film& film,
                      const RenderControl& control) const override;
   ProbeRun measure(const std::vector<ProbeDescription>& probes, const ProbeRunSettings& settings) const override;
 

@@ -37,6 +37,12 @@ std::pair<int, int> resolution_for(const GltfCamera& c, const std::optional<std:
     if (why) *why = "as given";
     return *given;
   }
+  if (c.type == "orthographic") {
+    const double ratio = c.xmag / c.ymag;
+    const double w = std::round(kDefaultHeight * ratio);
+    if (why) *why = "512 high, the width from xmag / ymag " + number_text(ratio);
+    return {static_cast<int>(std::clamp(w, 1.0, 65536.0)), kDefaultHeight};
+  }
   if (c.aspect_ratio > 0.0) {
     const double w = std::round(kDefaultHeight * c.aspect_ratio);
     if (why) *why = "512 high, the width from aspectRatio " + number_text(c.aspect_ratio);
@@ -98,24 +104,35 @@ CameraDescription gltf_camera_description(const GltfCamera& c, const std::option
   const auto fail = [&](const std::string& field, const std::string& what) {
     throw SceneError(where + (field.empty() ? "" : ": " + field) + ": " + what);
   };
-  if (c.type == "orthographic")
-    fail("", "an orthographic camera (xmag " + number_text(c.xmag) + ", ymag " + number_text(c.ymag) +
-                 "), but Candela has only perspective (pinhole) cameras: choose a perspective camera with \"camera\": "
-                 "{\"gltf\": index or name} in a scene file, or give the scene a \"camera\" of its own");
-  if (c.type != "perspective") fail("type", "expected perspective, got " + quoted(c.type));
-  if (!(std::isfinite(c.yfov) && c.yfov > 0.0 && c.yfov < std::numbers::pi))
-    fail("perspective.yfov", "expected a vertical field of view in (0, pi) radians, got " + number_text(c.yfov));
-  const float fov_deg = static_cast<float>(c.yfov * 180.0 / std::numbers::pi);
-  if (!(fov_deg < 180.0f && fov_deg > 0.0f))
-    fail("perspective.yfov", "expected a vertical field of view in (0, pi) radians, got " + number_text(c.yfov) +
-                                 " (180 degrees in single precision)");
-  if (!(std::isfinite(c.aspect_ratio) && c.aspect_ratio >= 0.0))
-    fail("perspective.aspectRatio", "expected a width / height ratio > 0, got " + number_text(c.aspect_ratio));
-  if (!(std::isfinite(c.znear) && c.znear > 0.0))
-    fail("perspective.znear", "expected a near-plane distance > 0, got " + number_text(c.znear));
-  if (c.zfar != 0.0 && !(std::isfinite(c.zfar) && c.zfar > c.znear))
-    fail("perspective.zfar", "expected a far-plane distance above znear (" + number_text(c.znear) + "), got " +
-                                 number_text(c.zfar));
+  const bool orthographic = c.type == "orthographic";
+  if (!orthographic && c.type != "perspective") fail("type", "expected perspective or orthographic, got " + quoted(c.type));
+  float fov_deg = 0.0f;
+  if (orthographic) {
+    // xmag and ymag are half the view's width and height in the camera's units (metres here).
+    if (!(std::isfinite(c.ymag) && c.ymag > 0.0 && c.ymag < 1e30))
+      fail("orthographic.ymag", "expected half the view's height, a length > 0, got " + number_text(c.ymag));
+    if (!(std::isfinite(c.xmag) && c.xmag > 0.0 && c.xmag < 1e30))
+      fail("orthographic.xmag", "expected half the view's width, a length > 0, got " + number_text(c.xmag));
+    if (!(std::isfinite(c.znear) && c.znear >= 0.0))
+      fail("orthographic.znear", "expected a near-plane distance >= 0, got " + number_text(c.znear));
+    if (!(std::isfinite(c.zfar) && c.zfar > c.znear))
+      fail("orthographic.zfar", "expected a far-plane distance above znear (" + number_text(c.znear) + "), got " +
+                                    number_text(c.zfar));
+  } else {
+    if (!(std::isfinite(c.yfov) && c.yfov > 0.0 && c.yfov < std::numbers::pi))
+      fail("perspective.yfov", "expected a vertical field of view in (0, pi) radians, got " + number_text(c.yfov));
+    fov_deg = static_cast<float>(c.yfov * 180.0 / std::numbers::pi);
+    if (!(fov_deg < 180.0f && fov_deg > 0.0f))
+      fail("perspective.yfov", "expected a vertical field of view in (0, pi) radians, got " + number_text(c.yfov) +
+                                   " (180 degrees in single precision)");
+    if (!(std::isfinite(c.aspect_ratio) && c.aspect_ratio >= 0.0))
+      fail("perspective.aspectRatio", "expected a width / height ratio > 0, got " + number_text(c.aspect_ratio));
+    if (!(std::isfinite(c.znear) && c.znear > 0.0))
+      fail("perspective.znear", "expected a near-plane distance > 0, got " + number_text(c.znear));
+    if (c.zfar != 0.0 && !(std::isfinite(c.zfar) && c.zfar > c.znear))
+      fail("perspective.zfar", "expected a far-plane distance above znear (" + number_text(c.znear) + "), got " +
+                                   number_text(c.zfar));
+  }
   // The pose: -Z is the view direction, +Y up, of the node's world transform.
   const glm::dvec3 position = transform_point(c.world, glm::dvec3(0.0));
   const glm::dvec3 forward = transform_direction(c.world, glm::dvec3(0.0, 0.0, -1.0));
@@ -142,13 +159,24 @@ CameraDescription gltf_camera_description(const GltfCamera& c, const std::option
   // points changes the view direction by about float epsilon only.
   d.look_at = glm::vec3(position + forward / lf * std::max(1.0, glm::length(position)));
   d.up = glm::vec3(up / lu);
-  d.fov_deg = fov_deg;
   std::tie(d.width, d.height) = resolution_for(c, resolution, nullptr);
   const double aspect = static_cast<double>(d.width) / d.height;
-  if (resolution && c.aspect_ratio > 0.0 && std::abs(aspect - c.aspect_ratio) > 1e-3 * c.aspect_ratio)
-    warnings.push_back(where + ": perspective.aspectRatio " + number_text(c.aspect_ratio) + " differs from the resolution " +
-                       std::to_string(d.width) + "x" + std::to_string(d.height) + " (" + number_text(aspect) +
-                       "); the vertical field of view yfov is kept and the width follows the resolution");
+  if (orthographic) {
+    d.orthographic = true;
+    d.view_height = static_cast<float>(2.0 * c.ymag);
+    if (resolution && std::abs(aspect - c.xmag / c.ymag) > 1e-3 * (c.xmag / c.ymag))
+      warnings.push_back(where + ": orthographic.xmag / ymag " + number_text(c.xmag / c.ymag) +
+                         " differs from the resolution " + std::to_string(d.width) + "x" + std::to_string(d.height) +
+                         " (" + number_text(aspect) + "); the view's height 2 ymag is kept and its width follows the "
+                         "resolution");
+  } else {
+    d.fov_deg = fov_deg;
+    if (resolution && c.aspect_ratio > 0.0 && std::abs(aspect - c.aspect_ratio) > 1e-3 * c.aspect_ratio)
+      warnings.push_back(where + ": perspective.aspectRatio " + number_text(c.aspect_ratio) +
+                         " differs from the resolution " + std::to_string(d.width) + "x" + std::to_string(d.height) +
+                         " (" + number_text(aspect) + "); the vertical field of view yfov is kept and the width follows "
+                         "the resolution");
+  }
   return d;
 }
 
@@ -227,9 +255,11 @@ void choose_gltf_camera(const std::optional<GltfCameraRequest>& request, SceneDe
   const glm::dvec3 forward = glm::normalize(glm::dvec3(d.look_at) - glm::dvec3(d.position));
   std::string text = "camera from " + chosen->file + " " + chosen->label() + ": position " +
                      vector_text(glm::dvec3(d.position)) + ", looking along " + vector_text(forward) + ", up " +
-                     vector_text(glm::dvec3(d.up)) + ", vertical field of view yfov " + number_text(chosen->yfov) +
-                     " rad = " + number_text(d.fov_deg) + " degrees, " + std::to_string(d.width) + "x" +
-                     std::to_string(d.height) + " (" + why + ")";
+                     vector_text(glm::dvec3(d.up)) +
+                     (d.orthographic ? ", orthographic, a view 2 ymag = " + number_text(d.view_height) + " m high"
+                                     : ", vertical field of view yfov " + number_text(chosen->yfov) + " rad = " +
+                                           number_text(d.fov_deg) + " degrees") +
+                     ", " + std::to_string(d.width) + "x" + std::to_string(d.height) + " (" + why + ")";
   if (!request) text += "; the scene gives no camera, so the first glTF camera is used";
   if (candidates.size() > 1)
     text += "; " + available() + " (choose with \"camera\": {\"gltf\": index or name} in a scene file)";

@@ -81,11 +81,13 @@ GltfCameraRequest parse_gltf_camera_request(const nlohmann::json& camera, const 
                                             const std::string& file);
 
 // The scene camera for a glTF camera; warnings gets notes that change nothing
-// (an aspectRatio differing from the resolution, a scaled or mirrored node).
-// Throws SceneError naming camera.origin, the camera and the field for an
-// orthographic camera, yfov outside (0, pi) or not finite, aspectRatio < 0 or
-// not finite, znear <= 0 or not finite, zfar not above znear, or a transform
-// that collapses the view direction or the up vector.
+// (an aspectRatio or xmag / ymag differing from the resolution, a scaled or
+// mirrored node). An orthographic camera's view is 2 ymag high (its width
+// follows the resolution). Throws SceneError naming camera.origin, the camera
+// and the field for yfov outside (0, pi) or not finite, aspectRatio < 0 or not
+// finite, a perspective znear <= 0, an orthographic xmag or ymag not > 0 or
+// znear < 0, zfar not above znear, a non-finite value, or a transform that
+// collapses the view direction or the up vector.
 CameraDescription gltf_camera_description(const GltfCamera& camera, const std::optional<std::pair<int, int>>& resolution,
                                           std::vector<std::string>& warnings);
 

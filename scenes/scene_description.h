@@ -29,7 +29,10 @@ struct CameraDescription {
   glm::vec3 position{0.0f, 1.0f, 3.5f};
   glm::vec3 look_at{0.0f, 1.0f, 0.0f};
   glm::vec3 up{0.0f, 1.0f, 0.0f};
-  float fov_deg = 40.0f;  // vertical
+  float fov_deg = 40.0f;  // vertical; perspective only
+  // "projection": "orthographic" makes the view a parallel projection view_height metres high (plans, elevations).
+  bool orthographic = false;
+  float view_height = 0.0f;  // m; orthographic only
   int width = 512, height = 512;
 };
 

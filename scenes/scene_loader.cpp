@@ -33,9 +33,23 @@ CameraDescription parse_camera(JsonObject o) {
   c.position = o.vec3_or("position", c.position);
   c.look_at = o.vec3_or("look_at", c.look_at);
   c.up = o.vec3_or("up", c.up);
-  c.fov_deg = static_cast<float>(o.number_or("fov", c.fov_deg, {0.0, 180.0, true}));
-  if (c.fov_deg >= 180.0f) o.fail("fov", "a vertical field of view in (0, 180) degrees");
-  // The same degeneracies PerspectiveCamera rejects, here where the key can be named.
+  const std::string projection = o.string_or("projection", "perspective");
+  if (projection != "perspective" && projection != "orthographic")
+    o.fail("projection", "\"perspective\" or \"orthographic\"");
+  c.orthographic = projection == "orthographic";
+  if (c.orthographic) {
+    if (o.has("fov")) o.fail("fov", "no field of view: an orthographic camera takes \"view_height\" (m) instead");
+    if (!o.has("view_height")) o.fail("view_height", "the height of an orthographic view in metres (a number > 0)");
+    c.view_height = static_cast<float>(o.number_or("view_height", 0.0, {0.0, 1e30, true}));
+    if (!(c.view_height > 0.0f))  // positive in double, zero in float
+      o.fail("view_height", "the height of an orthographic view in metres (a number > 1e-30)");
+  } else {
+    if (o.has("view_height"))
+      o.fail("view_height", "only for \"projection\": \"orthographic\" (a perspective camera takes \"fov\")");
+    c.fov_deg = static_cast<float>(o.number_or("fov", c.fov_deg, {0.0, 180.0, true}));
+    if (c.fov_deg >= 180.0f) o.fail("fov", "a vertical field of view in (0, 180) degrees");
+  }
+  // The same degeneracies Camera rejects, here where the key can be named.
   const glm::vec3 view = c.look_at - c.position;
   if (!(glm::length(view) > 0.0f)) o.fail("look_at", "a point other than camera.position (the view direction is zero)");
   if (!(glm::length(glm::cross(glm::normalize(view), c.up)) > 1e-6f * glm::length(c.up)))

@@ -124,14 +124,14 @@ TEST(app_FalseColourRender, IlluminancePixelsAreIntensityTimesCosineOverDistance
   const SceneDescription d = load_scene_file((dir / "floor.json").string());
   const auto scene = Scene::build(d);
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, 40, 30);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, 40, 30);
   IlluminanceImageSettings is;
   is.samples = 8;
   is.seed = 11;
   is.tracer.max_depth = 3;
   const IlluminanceImage e = render_illuminance_image(*scene, camera, is);
   glm::vec2 probe_px;
-  ASSERT_TRUE(camera.project(glm::vec3(1, 0, 0) - camera.position(), probe_px));
+  ASSERT_TRUE(camera.project(glm::vec3(1, 0, 0), probe_px));
   const int px = static_cast<int>(probe_px.x), py = static_cast<int>(probe_px.y);
   int checked = 0;
   for (int y = 0; y < 30; ++y)

@@ -143,6 +143,43 @@ TEST(GltfRenderCommand, GltfCameraFramesTheQuadFromSceneFileAndDirectly) {
   expect_quad_where_gltf_puts_it(ib, kDefaultEnvironmentLuminance, "direct");
 }
 
+// An orthographic glTF camera (xmag 1.5, ymag 1, at (0.5, 0.5, 3) looking along -Z) over the unit quad in z = 0
+// at 48x32: a view 3 m x 2 m, 1/16 m a pixel, so the quad covers exactly columns 16..31 and rows 8..23, at every
+// depth (a perspective reading would shrink it with distance). Its pixels average rho L = 0.5 L within 4 sigma.
+TEST(GltfRenderCommand, OrthographicGltfCameraPutsTheQuadOnItsPixels) {
+  ScratchDirectory dir;
+  GltfBuilder g;
+  test::add_quad(g, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, test::add_grey_material(g, 0.5));
+  g.doc["cameras"] = nlohmann::json::array({{{"type", "orthographic"}, {"name", "Plan"},
+                                             {"orthographic", {{"xmag", 1.5}, {"ymag", 1.0}, {"znear", 0.0}, {"zfar", 9.0}}}}});
+  g.add_node({{"camera", 0}, {"translation", {0.5, 0.5, 3.0}}}, true);
+  GltfBuilder::write(dir / "plan.gltf", g.gltf_text());
+  GltfBuilder::write(dir / "scene.json", R"({"render": {"spp": 8},
+    "shapes": [{"type": "gltf", "file": "plan.gltf"}],
+    "lights": [{"type": "environment", "luminance": 100}]})");
+  const auto r = test::run_candela("render " + (dir / "scene.json").string() + " -o " + (dir / "o.exr").string() +
+                                       " --resolution 48x32",
+                                   true);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const Image im = read(dir / "o.exr");
+  ASSERT_EQ(im.width, 48);
+  EXPECT_NE(im.attributes.at("candela.gltfCamera").find("orthographic, a view 2 ymag = 2 m high"), std::string::npos);
+  int inside = 0, wrong = 0;
+  for (int row = 0; row < im.height; ++row)
+    for (int x = 0; x < im.width; ++x) {
+      const bool on_quad = x >= 16 && x < 32 && row >= 8 && row < 24;
+      const bool dark = im.at(x, row) < 75.0;
+      inside += on_quad && dark;
+      wrong += on_quad != dark;
+    }
+  EXPECT_EQ(inside, 256);
+  EXPECT_EQ(wrong, 0);
+  const Mean quad = mean_over(im, 1, 16, 32, 8, 24);
+  EXPECT_EQ(quad.pixels, 256);
+  EXPECT_LT(std::abs(quad.value - 50.0), 4.0 * quad.sigma + 1e-4) << quad.value << " +- " << quad.sigma;
+  std::cout << "[ figures  ] orthographic: quad " << quad.value << " +- " << quad.sigma << " cd/m2 for 50\n";
+}
+
 // The position a stated default camera gives ("position (x, y, z)").
 glm::dvec3 stated_position(const std::string& text) {
   const std::regex number_triple(R"(position \(([-0-9.e+]+), ([-0-9.e+]+), ([-0-9.e+]+)\))");
@@ -275,8 +312,8 @@ TEST(GltfRenderCommand, BadFilesAndCamerasExitTwoNamingFileAndCamera) {
   cases.push_back({"huge.gltf", huge_text, {"huge.gltf: not a valid glTF 2.0 JSON", "1e400"}});
   cases.push_back({"ortho.gltf",
                    with_camera({{"type", "orthographic"},
-                                {"orthographic", {{"xmag", 2.0}, {"ymag", 1.0}, {"znear", 0.1}, {"zfar", 9.0}}}}),
-                   {"ortho.gltf: cameras[0] \"Cam\" (on nodes[1])", "orthographic"}});
+                                {"orthographic", {{"xmag", 2.0}, {"ymag", 0.0}, {"znear", 0.1}, {"zfar", 9.0}}}}),
+                   {"ortho.gltf: cameras[0] \"Cam\" (on nodes[1]): orthographic.ymag", "got 0"}});
   for (const auto& k : cases) {
     GltfBuilder::write(dir / k.file, k.contents);
     const fs::path out = dir / (k.file + ".exr");

@@ -29,14 +29,14 @@ namespace candela::test {
 struct Cornell {
   SceneDescription description;
   std::unique_ptr<Scene> scene;
-  PerspectiveCamera camera;
+  Camera camera;
 };
 
 inline Cornell load_cornell(int size) {
   SceneDescription d = load_scene_file(std::string(CANDELA_SOURCE_DIR) + "/scenes/cornell-box.json");
   auto scene = Scene::build(d);
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, size, size);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, size, size);
   return {std::move(d), std::move(scene), camera};
 }
 

@@ -84,7 +84,7 @@ Image render(const std::string& json, int spp, int width, int height, int max_de
   const SceneDescription d = parse_scene(json, "extreme.json");
   const auto scene = Scene::build(d);
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, width, height);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, width, height);
   Image image{std::make_unique<Film>(width, height), width, height};
   RenderSettingsResolved s;
   s.spp = spp;

@@ -33,7 +33,7 @@ bool gltf_project(const glm::dmat4& world, double yfov, double aspect, int width
 }
 
 // Random camera poses (rotation, translation, uniform scale), fields of view and aspect ratios: every visible test
-// point lands on the same pixel position, to 1e-3 pixels, through PerspectiveCamera as through glTF's matrices.
+// point lands on the same pixel position, to 1e-3 pixels, through Camera as through glTF's matrices.
 TEST(GltfCameraProjection, MatchesGltfViewAndProjectionMatrices) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -55,14 +55,14 @@ TEST(GltfCameraProjection, MatchesGltfViewAndProjectionMatrices) {
     std::vector<std::string> warnings;
     const CameraDescription d = gltf_camera_description(g, std::nullopt, warnings);
     EXPECT_TRUE(warnings.empty());
-    const PerspectiveCamera camera(d.position, d.look_at, d.up, d.fov_deg, d.width, d.height);
+    const Camera camera(d.position, d.look_at, d.up, d.fov_deg, d.width, d.height);
     for (int k = 0; k < 20; ++k) {
       const glm::dvec3 p = t + glm::dvec3(4 * u(rng), 4 * u(rng), 4 * u(rng));
       glm::dvec2 expected;
       if (!gltf_project(g.world, g.yfov, static_cast<double>(d.width) / d.height, d.width, d.height, p, expected)) continue;
       if (std::abs(expected.x) > 4.0 * d.width || std::abs(expected.y) > 4.0 * d.height) continue;  // near the eye plane
       glm::vec2 film;
-      ASSERT_TRUE(camera.project(glm::vec3(p - glm::dvec3(d.position)), film));
+      ASSERT_TRUE(camera.project(glm::vec3(p), film));
       const double e = glm::length(glm::dvec2(film) - expected);
       worst = std::max(worst, e);
       EXPECT_LT(e, 1e-3 * std::max(1.0, glm::length(expected) / 256.0)) << "trial " << trial;
@@ -82,12 +82,12 @@ TEST(GltfCameraProjection, DefaultCameraHasTheWholeBoxInView) {
     const glm::vec3 half(std::exp(3 * u(rng)), std::exp(3 * u(rng)), std::exp(3 * u(rng)));
     const int w = 1 + static_cast<int>(500 * (u(rng) + 1.0f)), h = 1 + static_cast<int>(500 * (u(rng) + 1.0f));
     const CameraDescription d = default_framing_camera(c - half, c + half, w, h);
-    const PerspectiveCamera camera(d.position, d.look_at, d.up, d.fov_deg, d.width, d.height);
+    const Camera camera(d.position, d.look_at, d.up, d.fov_deg, d.width, d.height);
     for (int k = 0; k < 8; ++k) {
       const glm::vec3 corner(k & 1 ? c.x + half.x : c.x - half.x, k & 2 ? c.y + half.y : c.y - half.y,
                              k & 4 ? c.z + half.z : c.z - half.z);
       glm::vec2 film;
-      ASSERT_TRUE(camera.project(corner - d.position, film)) << trial;
+      ASSERT_TRUE(camera.project(corner, film)) << trial;
       // A corner may lie on the circle where the bounding sphere touches the view cone, and so project onto the
       // inscribed circle, which meets the image's edges: float rounding (1e-3 pixels) is allowed there.
       EXPECT_GE(film.x, -1e-3f) << trial;

@@ -29,7 +29,7 @@ struct Rendered {
 Rendered render(const SceneDescription& d, int spp, int max_depth, std::uint64_t seed) {
   Rendered r{Scene::build(d), nullptr};
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, c.width, c.height);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, c.width, c.height);
   r.film = std::make_unique<Film>(c.width, c.height);
   RenderSettingsResolved s;
   s.spp = spp;

@@ -22,7 +22,7 @@ TEST(integrators_IlluminanceImage, PointLightOnAPlaneGivesIntensityTimesCosineOv
   const SceneDescription d = parse_scene(kLitFloor, "lit-floor.json");
   const auto scene = Scene::build(d);
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, 40, 30);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, 40, 30);
   IlluminanceImageSettings settings;
   settings.samples = 16;
   settings.seed = 7;
@@ -86,7 +86,7 @@ TEST(integrators_IlluminanceImage, SeenInAMirrorTheValueIsTheIlluminanceOfTheFlo
   const SceneDescription d = parse_scene(kMirrorFloor, "mirror-floor.json");
   const auto scene = Scene::build(d);
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, 60, 60);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, 60, 60);
   IlluminanceImageSettings settings;
   settings.samples = 16;
   settings.seed = 3;

@@ -30,7 +30,7 @@ FurnaceResult furnace(const std::string& material_json, int spp) {
   const SceneDescription d = parse_scene(scene, "furnace.json");
   const auto s = Scene::build(d);
   const int n = 6;
-  const PerspectiveCamera camera(d.camera->position, d.camera->look_at, d.camera->up, d.camera->fov_deg, n, n);
+  const Camera camera(d.camera->position, d.camera->look_at, d.camera->up, d.camera->fov_deg, n, n);
   Film film(n, n);
   RenderSettingsResolved settings;
   settings.spp = spp;

@@ -58,7 +58,7 @@ Counts run(const SceneDescription& d, IntegratorKind kind, int spp, std::uint64_
   if (d.camera) {
     const auto& cam = *d.camera;
     const int w = std::min(cam.width, 16), h = std::max(1, std::min(cam.height, 16) * cam.height / std::max(1, cam.width));
-    const PerspectiveCamera camera(cam.position, cam.look_at, cam.up, cam.fov_deg, w, h);
+    const Camera camera(cam.position, cam.look_at, cam.up, cam.fov_deg, w, h);
     RenderSettingsResolved r;
     r.spp = spp;
     Film film(w, h);

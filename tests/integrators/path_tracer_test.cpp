@@ -21,7 +21,7 @@ Rendered render(const std::string& json, int spp, int max_depth, int size) {
   const SceneDescription d = parse_scene(json, "test.json");
   Rendered r{Scene::build(d), nullptr};
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, size, size);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, size, size);
   r.film = std::make_unique<Film>(size, size);
   RenderSettingsResolved s;
   s.spp = spp;
@@ -52,7 +52,7 @@ TEST(PathTracer, PointLightOverLambertianPlane) {
   })";
   const int n = 9;
   const auto r = render(scene, 256, 1, n);
-  const PerspectiveCamera camera({0, 1, 0}, {0, 0, 0}, {0, 0, -1}, 60.0f, n, n);
+  const Camera camera({0, 1, 0}, {0, 0, 0}, {0, 0, -1}, 60.0f, n, n);
   const auto expected = [&](int px, int py) {
     double sum = 0.0;
     const int q = 32;

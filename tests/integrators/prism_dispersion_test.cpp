@@ -77,7 +77,7 @@ SlitImage render_slit(double line_nm) {
   const int width = d.camera->width, full_height = d.camera->height, height = 6;
   const double tan_half = std::tan(d.camera->fov_deg * M_PI / 360.0) * height / full_height;
   const float fov = static_cast<float>(2.0 * std::atan(tan_half) * 180.0 / M_PI);
-  const PerspectiveCamera camera(d.camera->position, d.camera->look_at, d.camera->up, fov, width, height);
+  const Camera camera(d.camera->position, d.camera->look_at, d.camera->up, fov, width, height);
 
   // Prediction: bisection on the film x at which the refracted centre-line
   // ray passes through the slit's centre line (the camera looks horizontally

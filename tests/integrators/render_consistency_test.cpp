@@ -19,7 +19,7 @@ Rendered render(const std::string& json, int spp, int size, int threads = 0, std
   const SceneDescription d = parse_scene(json, "test.json");
   Rendered r{Scene::build(d, selection), nullptr};
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, size, size);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, size, size);
   r.film = std::make_unique<Film>(size, size);
   RenderSettingsResolved s;
   s.spp = spp;
@@ -111,7 +111,7 @@ TEST(Renderer, StoppedRenderStillCoversEveryPixel) {
   })";
   const SceneDescription d = parse_scene(scene, "stop.json");
   const auto built = Scene::build(d);
-  const PerspectiveCamera camera(d.camera->position, d.camera->look_at, d.camera->up, d.camera->fov_deg, 40, 40);
+  const Camera camera(d.camera->position, d.camera->look_at, d.camera->up, d.camera->fov_deg, 40, 40);
   RenderSettingsResolved s;
   s.spp = 64;
   s.seed = 3;

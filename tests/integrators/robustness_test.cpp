@@ -79,7 +79,7 @@ Image render(const std::string& json, int spp, int size, int max_depth) {
   const SceneDescription d = parse_scene(json, "robustness.json");
   const auto scene = Scene::build(d);
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, size, size);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, size, size);
   Image image{std::make_unique<Film>(size, size), size};
   RenderSettingsResolved s;
   s.spp = spp;

@@ -51,7 +51,7 @@ TEST(SampleRange, RenderedPartsAreTheWholeRunsSamples) {
   const SceneDescription d = parse_scene(kBox, "box.json");
   const auto scene = Scene::build(d);
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, c.width, c.height);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, c.width, c.height);
   RenderSettingsResolved s;
   s.seed = 3;
   s.threads = 2;

@@ -208,7 +208,7 @@ const char* kScene = R"({
 std::vector<double> render_y(SamplerKind kind, int threads, int first_sample, int spp) {
   const SceneDescription d = parse_scene(kScene, "test.json");
   const auto scene = Scene::build(d);
-  const PerspectiveCamera camera(d.camera->position, d.camera->look_at, d.camera->up, d.camera->fov_deg, 20, 20);
+  const Camera camera(d.camera->position, d.camera->look_at, d.camera->up, d.camera->fov_deg, 20, 20);
   Film film(20, 20);
   RenderSettingsResolved s;
   s.spp = spp;

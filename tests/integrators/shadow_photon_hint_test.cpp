@@ -27,7 +27,7 @@ struct Rendered {
   RenderStats stats;
 };
 
-Rendered render(const Scene& scene, const PerspectiveCamera& camera, bool shadow_photons) {
+Rendered render(const Scene& scene, const Camera& camera, bool shadow_photons) {
   PhotonMapSettings s;
   s.max_depth = 5;
   s.shadow_photons = shadow_photons;
@@ -44,7 +44,7 @@ TEST(ShadowPhotonHint, SavesShadowRaysOnTheCornellBoxAtASmallCost) {
   const SceneDescription d = parse_scene(read(std::string(CANDELA_SOURCE_DIR) + "/scenes/cornell-box.json"), "cornell-box.json");
   const auto scene = Scene::build(d);
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, 64, 64);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, 64, 64);
   const Rendered exact = render(*scene, camera, false), hinted = render(*scene, camera, true);
   EXPECT_EQ(exact.stats.rays.shadow_skipped, 0u);
   const double decided = static_cast<double>(hinted.stats.rays.shadow_skipped);

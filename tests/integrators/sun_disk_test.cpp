@@ -49,7 +49,7 @@ Image render_view(const std::string& json, int spp) {
   const SceneDescription d = parse_scene(json, "sun.json");
   const auto scene = Scene::build(d);
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, 3, 3);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, 3, 3);
   Film film(3, 3);
   RenderSettingsResolved s;
   s.spp = spp;

@@ -69,7 +69,7 @@ Rendered render(const ScratchDirectory& dir, const std::string& model, const std
   for (const auto& w : d.warnings) ADD_FAILURE() << "unexpected warning: " << w;
   Rendered r{Scene::build(d), std::make_unique<Film>(n, n)};
   const auto& c = *d.camera;
-  const PerspectiveCamera camera(c.position, c.look_at, c.up, c.fov_deg, n, n);
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, n, n);
   RenderSettingsResolved s;
   s.spp = spp;
   s.tracer.max_depth = max_depth;

@@ -75,6 +75,35 @@ TEST(GltfCamera, SceneWithoutCameraUsesTheFirstGltfCamera) {
   EXPECT_NE(text.find("cameras[1] \"Tele\""), std::string::npos) << text;  // the others are listed
 }
 
+// An orthographic glTF camera: a view 2 ymag high, 512 pixels high and 512 xmag / ymag wide unless a resolution is
+// given (then the height is kept, with a warning when the ratio differs), stated with its size.
+TEST(GltfCamera, OrthographicCameraGivesAViewTwoYmagHigh) {
+  ScratchDirectory dir;
+  GltfBuilder g;
+  test::add_quad(g, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, test::add_grey_material(g, 0.5));
+  g.doc["cameras"] = nlohmann::json::array({{{"type", "orthographic"}, {"name", "Plan"},
+                                             {"orthographic", {{"xmag", 1.5}, {"ymag", 0.75}, {"znear", 0.0}, {"zfar", 9.0}}}}});
+  g.add_node({{"name", "Holder"}, {"camera", 0}, {"translation", {0.5, 0.5, 3.0}}}, true);
+  GltfBuilder::write(dir / "plan.gltf", g.gltf_text());
+  const SceneDescription d = test::load(dir, test::gltf_scene("plan.gltf"));
+  ASSERT_TRUE(d.camera.has_value());
+  EXPECT_TRUE(d.camera->orthographic);
+  EXPECT_FLOAT_EQ(d.camera->view_height, 1.5f);
+  EXPECT_EQ(d.camera->width, 1024);
+  EXPECT_EQ(d.camera->height, 512);
+  EXPECT_NEAR(d.camera->position.z, 3.0, 1e-6);
+  EXPECT_NEAR(view_direction(*d.camera).z, -1.0, 1e-6);
+  const std::string text = stated(d, "candela.gltfCamera");
+  EXPECT_NE(text.find("orthographic, a view 2 ymag = 1.5 m high, 1024x512 (512 high, the width from xmag / ymag 2)"),
+            std::string::npos)
+      << text;
+  const SceneDescription sized = test::load(dir, R"({"camera": {"gltf": "Plan", "resolution": [64, 64]},
+    "shapes": [{"type": "gltf", "file": "plan.gltf"}]})");
+  EXPECT_EQ(sized.camera->width, 64);
+  EXPECT_FLOAT_EQ(sized.camera->view_height, 1.5f);
+  EXPECT_TRUE(test::contains(sized.warnings, "orthographic.xmag / ymag 2 differs from the resolution 64x64")) << sized.warnings.size();
+}
+
 TEST(GltfCamera, SceneChoosesByIndexOrByCameraOrNodeName) {
   ScratchDirectory dir;
   GltfBuilder::write(dir / "model.gltf", two_camera_model().gltf_text());
@@ -149,7 +178,10 @@ TEST(GltfCamera, InvalidCamerasAreErrorsNamingFileAndCamera) {
       {"negative aspect", {{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}, {"aspectRatio", -2.0}}}}, "perspective.aspectRatio"},
       {"zero znear", {{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.0}}}}, "perspective.znear"},
       {"zfar below znear", {{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 1.0}, {"zfar", 0.5}}}}, "perspective.zfar"},
-      {"orthographic", {{"type", "orthographic"}, {"orthographic", {{"xmag", 1.0}, {"ymag", 1.0}, {"znear", 0.1}, {"zfar", 10.0}}}}, "an orthographic camera (xmag 1, ymag 1), but Candela has only perspective"},
+      {"zero ymag", {{"type", "orthographic"}, {"orthographic", {{"xmag", 1.0}, {"ymag", 0.0}, {"znear", 0.1}, {"zfar", 10.0}}}}, "orthographic.ymag: expected half the view's height, a length > 0, got 0"},
+      {"negative xmag", {{"type", "orthographic"}, {"orthographic", {{"xmag", -1.0}, {"ymag", 1.0}, {"znear", 0.1}, {"zfar", 10.0}}}}, "orthographic.xmag: expected half the view's width, a length > 0, got -1"},
+      {"negative znear", {{"type", "orthographic"}, {"orthographic", {{"xmag", 1.0}, {"ymag", 1.0}, {"znear", -0.5}, {"zfar", 10.0}}}}, "orthographic.znear: expected a near-plane distance >= 0, got -0.5"},
+      {"orthographic zfar below znear", {{"type", "orthographic"}, {"orthographic", {{"xmag", 1.0}, {"ymag", 1.0}, {"znear", 2.0}, {"zfar", 1.0}}}}, "orthographic.zfar: expected a far-plane distance above znear (2), got 1"},
   };
   for (const auto& k : cases) {
     GltfBuilder g;

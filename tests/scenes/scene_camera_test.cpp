@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "scenes/scene_description.h"
 #include "scenes/scene_error.h"
 #include "scenes/scene_loader.h"
 
@@ -45,6 +46,35 @@ TEST(SceneCamera, SlightlyTiltedUpAndNarrowFieldsOfViewAreAccepted) {
   EXPECT_EQ(error_of(R"({"position": [0, 0, 0], "look_at": [0, 3, 0], "up": [0, 1, 1e-3]})"), "(no error)");
   EXPECT_EQ(error_of(R"({"fov": 0.01})"), "(no error)");
   EXPECT_EQ(error_of(R"({"fov": 179.9})"), "(no error)");
+}
+
+TEST(SceneCamera, OrthographicCamerasTakeAViewHeightInsteadOfAFieldOfView) {
+  const SceneDescription d = parse_scene(
+      R"({"camera": {"projection": "orthographic", "view_height": 2.5, "position": [0, 3, 0], "look_at": [0, 0, 0],
+          "up": [0, 0, -1], "resolution": [40, 20]}})",
+      "cam.json");
+  ASSERT_TRUE(d.camera);
+  EXPECT_TRUE(d.camera->orthographic);
+  EXPECT_EQ(d.camera->view_height, 2.5f);
+  EXPECT_EQ(d.camera->width, 40);
+  EXPECT_FALSE(parse_scene(R"({"camera": {"projection": "perspective", "fov": 30}})", "cam.json").camera->orthographic);
+  EXPECT_EQ(error_of(R"({"projection": "orthographic"})"),
+            "cam.json: camera.view_height: expected the height of an orthographic view in metres (a number > 0)");
+  EXPECT_EQ(error_of(R"({"projection": "orthographic", "view_height": 0})"),
+            "cam.json: camera.view_height: expected a finite number in (0, 1e+30], got 0");
+  EXPECT_EQ(error_of(R"({"projection": "orthographic", "view_height": -1})"),
+            "cam.json: camera.view_height: expected a finite number in (0, 1e+30], got -1");
+  EXPECT_EQ(error_of(R"({"projection": "orthographic", "view_height": 1e-50})"),
+            "cam.json: camera.view_height: expected the height of an orthographic view in metres (a number > 1e-30), "
+            "got 1e-50");
+  EXPECT_EQ(error_of(R"({"projection": "orthographic", "view_height": 2, "fov": 30})"),
+            "cam.json: camera.fov: expected no field of view: an orthographic camera takes \"view_height\" (m) "
+            "instead, got 30");
+  EXPECT_EQ(error_of(R"({"view_height": 2})"),
+            "cam.json: camera.view_height: expected only for \"projection\": \"orthographic\" (a perspective camera "
+            "takes \"fov\"), got 2");
+  EXPECT_EQ(error_of(R"({"projection": "fisheye"})"),
+            "cam.json: camera.projection: expected \"perspective\" or \"orthographic\", got \"fisheye\"");
 }
 
 }  // namespace
