@@ -1,9 +1,12 @@
 #include "app/false_colour_option.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <map>
 #include <stdexcept>
+#include <unistd.h>
 
 #include "app/numeric_option.h"
 #include "app/stop_signals.h"
@@ -76,30 +79,55 @@ std::optional<FalseColourPlan> plan_false_colour(const FalseColourRequest& r) {
 }
 
 void write_false_colour(const FalseColourPlan& plan, const Scene& scene, const SceneDescription& d,
-                        const Camera& camera, const XyzImage& image, const RenderSettingsResolved& settings) {
+                        const Camera& camera, const XyzImage& image, const RenderSettingsResolved& settings,
+                        int samples_per_pixel, bool render_stopped_early, const std::atomic<bool>* cancel) {
   const int w = camera.width(), h = camera.height();
   const bool lux = plan.quantity == FalseColourPlan::Quantity::illuminance;
+  const auto stopped = [&] { return cancel && cancel->load(); };
+  if (lux && stopped()) {
+    std::cerr << "candela render: stopped: no illuminance false-colour picture written (it takes samples of its own)\n";
+    return;
+  }
   std::vector<double> values;
   values.reserve(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
   std::map<std::string, std::string> text;
+  bool stopped_early = false;  // the picture's own work (illuminance, overlay probes)
   if (lux) {
     IlluminanceImageSettings is;
-    is.samples = settings.spp;
+    is.samples = std::max(1, samples_per_pixel);
     is.seed = settings.seed;
     is.threads = settings.threads;
     is.tracer.max_depth = settings.tracer.max_depth;
-    const IlluminanceImage e = render_illuminance_image(scene, camera, is);
+    std::cerr << "candela render: illuminance for the false-colour picture: " << is.samples
+              << " samples per pixel (the render's)\n";
+    RenderControl control;
+    control.cancel = cancel;
+    const bool tty = isatty(STDERR_FILENO);
+    if (tty)
+      control.progress = [](double done, double seconds) {
+        const double eta = done > 0 ? seconds * (1.0 - done) / done : 0.0;
+        std::fprintf(stderr, "\rilluminance %5.1f %%  %6.1f s elapsed, ETA %6.1f s", 100.0 * done, seconds, eta);
+        std::fflush(stderr);
+      };
+    const IlluminanceImage e = render_illuminance_image(scene, camera, is, control);
+    if (tty) std::fprintf(stderr, "\n");
     values = e.lux;
     std::uint64_t non_finite = 0;
     for (auto n : e.non_finite) non_finite += n;
     if (non_finite)
       std::cerr << "candela render: warning: " << non_finite
                 << " illuminance samples were not finite and were counted as 0 (an estimator fault)\n";
-    text["candela.falseColour.samplesPerPixel"] = std::to_string(settings.spp);
+    stopped_early = e.stopped_early;
+    if (stopped_early)
+      std::cerr << "candela render: illuminance stopped early: " << e.samples_per_pixel << " of " << is.samples
+                << " samples per pixel\n";
+    text["candela.falseColour.samplesPerPixel"] = std::to_string(e.samples_per_pixel);
+    text["candela.falseColour.samplesRequested"] = std::to_string(is.samples);
     text["candela.falseColour.nonFiniteSamples"] = std::to_string(non_finite);
   } else {
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) values.push_back(image.xyz(x, y).y);
+    text["candela.falseColour.samplesPerPixel"] = std::to_string(samples_per_pixel);
   }
   const FalseColourRange range = plan.range ? FalseColourRange(plan.scale, plan.range->first, plan.range->second, plan.steps)
                                             : FalseColourRange::automatic(plan.scale, values, plan.steps);
@@ -112,11 +140,14 @@ void write_false_colour(const FalseColourPlan& plan, const Scene& scene, const S
     ps.samples = static_cast<std::uint64_t>(plan.overlay_samples);
     ps.seed = settings.seed;
     ps.threads = settings.threads;
+    ps.cancel = cancel;
     const ProbeRun run = run_probes(scene, probes, ps);
+    stopped_early = stopped_early || run.stopped_early;
     int shown = 0, total = 0;
     for (const auto& r : run.probes)
       for (const auto& pt : r.points) {
         ++total;
+        if (pt.photopic.count() == 0) continue;  // stopped before this point had a sample: no value to show
         glm::vec2 film;
         if (!camera.project(pt.position, film)) continue;
         if (film.x < 0.0f || film.y < 0.0f || film.x >= static_cast<float>(w) || film.y >= static_cast<float>(h)) continue;
@@ -124,7 +155,8 @@ void write_false_colour(const FalseColourPlan& plan, const Scene& scene, const S
         ++shown;
       }
     std::cerr << "candela render: false colour: " << shown << " of " << total << " probe points in view ("
-              << plan.overlay_samples << " samples each)\n";
+              << plan.overlay_samples << " samples each" << (run.stopped_early ? ", fewer: stopped early" : "")
+              << ")\n";
     text["candela.falseColour.probeSamples"] = std::to_string(plan.overlay_samples);
   }
   const Rgb8Image picture = false_colour_view(values, w, h, range, plan.unit(), marks);
@@ -133,6 +165,8 @@ void write_false_colour(const FalseColourPlan& plan, const Scene& scene, const S
   text["candela.falseColour.scale"] = plan.scale == FalseColourScale::logarithmic ? "log" : "linear";
   text["candela.falseColour.range"] = legend_number(range.low()) + ":" + legend_number(range.high());
   text["candela.falseColour.steps"] = std::to_string(range.steps());
+  // Of the render (whose image a luminance picture shows) or of the picture's own work.
+  text["candela.falseColour.stoppedEarly"] = stopped_early || (!lux && render_stopped_early) ? "true" : "false";
   {
     const StopSignals::Writing writing;
     write_png(plan.output, picture, text);

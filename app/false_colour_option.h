@@ -7,6 +7,7 @@
 // scene's probes drawn on it and labelled with their measured values.
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <optional>
 #include <string>
 #include <utility>
@@ -48,9 +49,15 @@ void add_false_colour_options(CLI::App& command, FalseColourRequest& request);
 // Nothing when no picture was asked for. Throws std::invalid_argument naming the option and what it expects.
 std::optional<FalseColourPlan> plan_false_colour(const FalseColourRequest& request);
 
-// Computes what the picture shows (for illuminance: settings.spp samples per pixel with the render's seed and
-// threads), draws it and writes it (the final name appears only when complete). Progress goes to stderr.
+// Computes what the picture shows, draws it and writes it (the final name appears only when complete). For
+// illuminance: samples_per_pixel samples (the render's, as traced) with the render's seed and threads, a progress
+// line on stderr when it is a terminal. cancel (the stop signal's flag) set before an illuminance picture means
+// none is written; set while one is computed, or while the overlay's probes are, stops that work after its
+// current round and writes the picture of what was computed (candela.falseColour.stoppedEarly "true" in the PNG).
+// A luminance picture takes nothing beyond the image and is written either way (stoppedEarly "true" when the
+// render was: render_stopped_early).
 void write_false_colour(const FalseColourPlan& plan, const Scene& scene, const SceneDescription& description,
-                        const Camera& camera, const XyzImage& image, const RenderSettingsResolved& settings);
+                        const Camera& camera, const XyzImage& image, const RenderSettingsResolved& settings,
+                        int samples_per_pixel, bool render_stopped_early, const std::atomic<bool>* cancel);
 
 }  // namespace candela

@@ -281,12 +281,9 @@ int run(const RenderOptions& opt, const StopSignals& signals) {
     std::cerr << "candela render: wrote " << opt.preview << " (" << opt.display << " / " << opt.view << ", exposure "
               << out.exposure_ev << " EV)\n";
   }
-  if (false_colour) {
-    if (signals.received())
-      std::cerr << "candela render: stopped: no false-colour picture written\n";
-    else
-      write_false_colour(*false_colour, *scene, d, camera, image, settings);
-  }
+  if (false_colour)
+    write_false_colour(*false_colour, *scene, d, camera, image, settings, static_cast<int>(min_spp), stats.stopped_early,
+                       signals.stop_flag());
   return signals.exit_code(0);
 }
 

@@ -20,6 +20,7 @@
 
 #include "integrators/camera.h"
 #include "integrators/path_tracer.h"
+#include "integrators/renderer.h"
 #include "scenes/scene.h"
 
 namespace candela {
@@ -38,6 +39,8 @@ struct IlluminanceImage {
   std::vector<double> lux;             // per pixel, row-major, row 0 at the top; NaN: no visible surface point
   std::vector<double> standard_error;  // of each pixel's mean, lx (NaN where lux is, or from fewer than 2 samples)
   std::vector<std::uint64_t> non_finite;  // samples per pixel that were not finite: counted, added as 0
+  int samples_per_pixel = 0;  // traced for every pixel: settings.samples, or fewer when stopped early
+  bool stopped_early = false;
 
   double at(int x, int y) const { return lux[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + x]; }
   double error_at(int x, int y) const {
@@ -46,7 +49,11 @@ struct IlluminanceImage {
 };
 
 // Deterministic for a seed, whatever the thread count. Throws std::invalid_argument unless settings.samples >= 1.
+// Samples are taken in rounds over all pixels (1, 1, 2, 4, 8, then 8 at a time per pixel); after each, control.progress gets the
+// fraction done, and a cancel or time limit of control stops the run there (never before the first round), with
+// stopped_early set and the samples of the rounds done in every pixel. A stopped run's pixels are exactly those of
+// a whole run with that many samples.
 IlluminanceImage render_illuminance_image(const Scene& scene, const Camera& camera,
-                                          const IlluminanceImageSettings& settings);
+                                          const IlluminanceImageSettings& settings, const RenderControl& control = {});
 
 }  // namespace candela

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <sys/wait.h>
 #include <fstream>
 #include <glm/geometric.hpp>
 #include <string>
@@ -158,6 +161,68 @@ TEST(app_FalseColourRender, IlluminancePixelsAreIntensityTimesCosineOverDistance
   // The probe's mark at its projected position.
   EXPECT_EQ(got.image.pixel(px, py), kMarkColour);
   EXPECT_EQ(got.image.pixel(px + 4, py), kLegendBackground);
+}
+
+// Ctrl-C (SIGINT, sent when the command says the illuminance has started) while the illuminance picture is
+// computed: the EXR is already written, the picture is written with the rounds computed so far (fewer samples than
+// the render's, which the PNG and stderr state; its pixels are the in-process estimate with that many samples), and
+// the exit code is 130. The render is stopped by --time first, so its traced samples per pixel (hundreds) are what
+// the illuminance is asked for.
+TEST(app_FalseColourRender, CtrlCDuringTheIlluminanceKeepsWhatWasComputed) {
+  const ScratchDirectory dir;
+  write_file(dir / "floor.json", kLitFloor);
+  const auto png = dir / "lux.png", exr = dir / "floor.exr";
+  const std::string cmd = "sh -c 'echo pid $$; exec " + test::candela_binary() + " render " +
+                          (dir / "floor.json").string() + " -o " + exr.string() +
+                          " --resolution 40x30 --spp 1000000 --time 0.3 --seed 11 --false-colour illuminance " +
+                          png.string() + " --false-colour-range 0:300' 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  char buf[4096];
+  std::string out;
+  long pid = 0;
+  bool signalled = false;
+  while (std::fgets(buf, sizeof buf, p)) {
+    const std::string line = buf;
+    out += line;
+    if (line.rfind("pid ", 0) == 0) pid = std::stol(line.substr(4));
+    if (!signalled && pid > 0 && line.find("illuminance for the false-colour picture") != std::string::npos) {
+      kill(static_cast<pid_t>(pid), SIGINT);
+      signalled = true;
+    }
+  }
+  const int status = pclose(p);
+  ASSERT_TRUE(signalled) << out;
+  EXPECT_EQ(WEXITSTATUS(status), 130) << out;
+  EXPECT_TRUE(std::filesystem::exists(exr)) << out;
+  ASSERT_TRUE(std::filesystem::exists(png)) << out;
+  EXPECT_NE(out.find("illuminance stopped early"), std::string::npos) << out;
+  const PngContents got = read_png(png);
+  EXPECT_EQ(got.text.at("candela.falseColour.stoppedEarly"), "true");
+  const int samples = std::stoi(got.text.at("candela.falseColour.samplesPerPixel"));
+  const int requested = std::stoi(got.text.at("candela.falseColour.samplesRequested"));
+  EXPECT_GE(samples, 1);
+  EXPECT_LT(samples, requested) << out;
+  // The picture shows the estimate of `samples` samples per pixel, to the scale's quantisation.
+  const SceneDescription d = load_scene_file((dir / "floor.json").string());
+  const auto scene = Scene::build(d);
+  const auto& c = *d.camera;
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, 40, 30);
+  IlluminanceImageSettings is;
+  is.samples = samples;
+  is.seed = 11;
+  is.tracer.max_depth = 3;
+  const IlluminanceImage e = render_illuminance_image(*scene, camera, is);
+  const FalseColourRange range(FalseColourScale::linear, 0.0, 300.0, 8);
+  int checked = 0;
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      const double v = decode(got.image.pixel(x, y), range);
+      if (std::isnan(v) || std::isnan(e.at(x, y)) || e.at(x, y) > 300.0) continue;  // iso-line, no surface, clamped
+      EXPECT_NEAR(v, e.at(x, y), 300.0 / (LightnessColourMap::kEntries - 1.0) / 2.0 + 1e-9) << x << "," << y;
+      ++checked;
+    }
+  EXPECT_GT(checked, 300);
 }
 
 TEST(app_FalseColourRender, BadOptionsExitWith2NamingTheOption) {

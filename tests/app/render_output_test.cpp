@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "imaging/exr_reader.h"
+#include "imaging/png_reader.h"
 #include "photometry/photometric_constants.h"
 #include "spectral/cie_observer.h"
 #include "spectral/spectral_integration.h"
@@ -154,8 +155,12 @@ TEST(RenderOutput, StoppedRendersKeepWhatWasComputed) {
   // --foreground: timeout then signals the render once. Without it, timeout also signals its own process group,
   // which holds the render: a second SIGINT that arrives after the first was handled means "exit now, without a
   // file" (stop_signals.h), and on a loaded machine the two do not always merge into one.
+  // A luminance false-colour picture shows the stopped render's image, so it is written too (an illuminance one,
+  // which takes samples of its own, is not: tests/app/false_colour_render_test.cpp).
+  const fs::path picture = dir / "interrupted.png";
+  fs::remove(picture);
   const std::string cmd = "timeout --foreground -s INT 1 " + test::candela_binary() + " render " + scene.string() + " -o " +
-                          interrupted.string() + " --spp 10000000 2>&1";
+                          interrupted.string() + " --spp 10000000 --false-colour luminance " + picture.string() + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   char buf[4096];
@@ -166,6 +171,10 @@ TEST(RenderOutput, StoppedRendersKeepWhatWasComputed) {
   ASSERT_TRUE(fs::exists(interrupted)) << out;
   const ExrChannels b = read_exr_channels(interrupted);
   EXPECT_NEAR(top_row_mean(b), 100.0, 3.0);
+  ASSERT_TRUE(fs::exists(picture)) << out;
+  const PngContents png = read_png(picture);
+  EXPECT_EQ(png.text.at("candela.falseColour.stoppedEarly"), "true");
+  EXPECT_EQ(png.text.at("candela.falseColour.samplesPerPixel"), b.attributes.at("candela.samplesPerPixel"));
 }
 
 // --resolution overrides the scene's image size; a malformed value is an

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <memory>
 #include <cmath>
+#include <vector>
 #include <glm/geometric.hpp>
 
 #include "scenes/scene_loader.h"
@@ -18,11 +21,19 @@ constexpr const char* kLitFloor = R"({
   "camera": {"position": [0, 3, 6], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 70}
 })";
 
-TEST(integrators_IlluminanceImage, PointLightOnAPlaneGivesIntensityTimesCosineOverDistanceSquared) {
+// The lit floor, built, and its camera at a test resolution.
+struct LitFloor {
+  std::unique_ptr<Scene> scene;
+  Camera camera;
+};
+LitFloor lit_floor(int width, int height) {
   const SceneDescription d = parse_scene(kLitFloor, "lit-floor.json");
-  const auto scene = Scene::build(d);
   const auto& c = *d.camera;
-  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, 40, 30);
+  return {Scene::build(d), Camera(c.position, c.look_at, c.up, c.fov_deg, width, height)};
+}
+
+TEST(integrators_IlluminanceImage, PointLightOnAPlaneGivesIntensityTimesCosineOverDistanceSquared) {
+  const auto [scene, camera] = lit_floor(40, 30);
   IlluminanceImageSettings settings;
   settings.samples = 16;
   settings.seed = 7;
@@ -68,6 +79,49 @@ TEST(integrators_IlluminanceImage, PointLightOnAPlaneGivesIntensityTimesCosineOv
   EXPECT_THROW(render_illuminance_image(*scene, camera, settings), std::invalid_argument);
 }
 
+// A run stopped after its second round (by the cancel flag, set from the progress callback) holds 2 samples in
+// every pixel and is bit for bit the whole run of 2 samples; a whole run reports every round's progress and no stop.
+TEST(integrators_IlluminanceImage, StoppedRunKeepsItsRoundsExactly) {
+  const auto [scene, camera] = lit_floor(20, 15);
+  IlluminanceImageSettings settings;
+  settings.samples = 16;
+  settings.seed = 5;
+  std::atomic<bool> cancel{false};
+  std::vector<double> fractions;
+  RenderControl control;
+  control.cancel = &cancel;
+  control.progress = [&](double done, double) {
+    fractions.push_back(done);
+    if (done >= 2.0 / 16.0) cancel = true;
+  };
+  const IlluminanceImage stopped = render_illuminance_image(*scene, camera, settings, control);
+  EXPECT_TRUE(stopped.stopped_early);
+  EXPECT_EQ(stopped.samples_per_pixel, 2);
+  EXPECT_EQ(fractions, (std::vector<double>{1.0 / 16.0, 2.0 / 16.0}));
+  settings.samples = 2;
+  const IlluminanceImage two = render_illuminance_image(*scene, camera, settings);
+  EXPECT_FALSE(two.stopped_early);
+  int lit = 0;
+  for (std::size_t i = 0; i < two.lux.size(); ++i) {
+    if (std::isnan(two.lux[i])) {
+      EXPECT_TRUE(std::isnan(stopped.lux[i])) << i;
+      continue;
+    }
+    ASSERT_EQ(stopped.lux[i], two.lux[i]) << i;
+    ASSERT_EQ(stopped.standard_error[i], two.standard_error[i]) << i;
+    ++lit;
+  }
+  EXPECT_GT(lit, 100);
+  // A whole run: rounds of 1, 1, 2, 4, 8 and then 8 samples, never stopped.
+  settings.samples = 24;
+  fractions.clear();
+  cancel = false;
+  control.progress = [&](double done, double) { fractions.push_back(done); };
+  const IlluminanceImage whole = render_illuminance_image(*scene, camera, settings, control);
+  EXPECT_FALSE(whole.stopped_early);
+  EXPECT_EQ(whole.samples_per_pixel, 24);
+  EXPECT_EQ(fractions, (std::vector<double>{1.0 / 24, 2.0 / 24, 4.0 / 24, 8.0 / 24, 16.0 / 24, 1.0}));
+}
 
 // A spot light 2 m above the floor at (0, 0, -2), pointing down (uniform 1000 cd within 25 degrees, none beyond 30),
 // and a vertical mirror at z = -3 from y = 0.8 up, which the spot does not reach (its lowest point is 39.8 degrees
