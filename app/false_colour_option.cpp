@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <glm/geometric.hpp>
 #include <iostream>
 #include <map>
 #include <stdexcept>
@@ -143,7 +144,20 @@ void write_false_colour(const FalseColourPlan& plan, const Scene& scene, const S
     ps.cancel = cancel;
     const ProbeRun run = run_probes(scene, probes, ps);
     stopped_early = stopped_early || run.stopped_early;
-    int shown = 0, total = 0;
+    // A point is hidden when a surface lies between it and where the camera ray through its film position starts
+    // (any surface: glass hides too). One part in 10^4 of the distance is left out, so that a point on the surface
+    // the camera sees is not hidden by that surface.
+    const auto hidden = [&](const glm::vec3& p, const glm::vec2& film) {
+      const CameraRay cr = camera.generate_ray(film);
+      const glm::vec3 to = p - cr.origin;
+      const float dist = glm::length(to);
+      if (!(dist > 0.0f)) return false;
+      Ray ray;
+      ray.origin = cr.origin;
+      ray.direction = to / dist;
+      return scene.geometry().occluded(ray, dist * (1.0f - 1e-4f));
+    };
+    int shown = 0, total = 0, behind = 0;
     for (const auto& r : run.probes)
       for (const auto& pt : r.points) {
         ++total;
@@ -151,12 +165,16 @@ void write_false_colour(const FalseColourPlan& plan, const Scene& scene, const S
         glm::vec2 film;
         if (!camera.project(pt.position, film)) continue;
         if (film.x < 0.0f || film.y < 0.0f || film.x >= static_cast<float>(w) || film.y >= static_cast<float>(h)) continue;
+        if (hidden(pt.position, film)) {
+          ++behind;
+          continue;
+        }
         marks.push_back({film.x, film.y, legend_number(pt.photopic.mean())});
         ++shown;
       }
-    std::cerr << "candela render: false colour: " << shown << " of " << total << " probe points in view ("
-              << plan.overlay_samples << " samples each" << (run.stopped_early ? ", fewer: stopped early" : "")
-              << ")\n";
+    std::cerr << "candela render: false colour: " << shown << " of " << total << " probe points in view and not hidden ("
+              << behind << " hidden behind surfaces; " << plan.overlay_samples << " samples each"
+              << (run.stopped_early ? ", fewer: stopped early" : "") << ")\n";
     text["candela.falseColour.probeSamples"] = std::to_string(plan.overlay_samples);
   }
   const Rgb8Image picture = false_colour_view(values, w, h, range, plan.unit(), marks);

@@ -119,7 +119,7 @@ TEST(app_FalseColourRender, IlluminancePixelsAreIntensityTimesCosineOverDistance
                                  "--overlay-probe-samples 64",
                              true);
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_NE(r.out.find("1 of 1 probe points in view"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 of 1 probe points in view and not hidden (0 hidden"), std::string::npos) << r.out;
   const PngContents got = read_png(png);
   EXPECT_EQ(got.text.at("candela.falseColour.unit"), "lx");
   const FalseColourRange range(FalseColourScale::linear, 0.0, 300.0, 6);
@@ -223,6 +223,39 @@ TEST(app_FalseColourRender, CtrlCDuringTheIlluminanceKeepsWhatWasComputed) {
       ++checked;
     }
   EXPECT_GT(checked, 300);
+}
+
+// Two probes on the floor, one behind a wall standing between it and the camera: only the visible one is drawn
+// (its cross at its projected pixel), the hidden one is counted, and its projected pixel shows the wall.
+TEST(app_FalseColourRender, ProbesHiddenBehindSurfacesAreNotDrawn) {
+  const ScratchDirectory dir;
+  write_file(dir / "wall.json", R"({
+    "materials": {"floor": {"type": "lambert", "reflectance": 0.5}},
+    "shapes": [
+      {"type": "rectangle", "corner": [-5, 0, 5], "edge1": [10, 0, 0], "edge2": [0, 0, -10], "material": "floor"},
+      {"type": "rectangle", "corner": [0, 0, 2], "edge1": [2, 0, 0], "edge2": [0, 2, 0], "material": "floor"}],
+    "lights": [{"type": "point", "position": [0, 2, 0], "spectrum": "D65", "intensity": 1000}],
+    "camera": {"position": [0, 3, 6], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 70},
+    "probes": [{"name": "behind", "type": "illuminance", "position": [1, 0, 0], "normal": [0, 1, 0]},
+               {"name": "seen", "type": "illuminance", "position": [-1, 0, 0], "normal": [0, 1, 0]}]
+  })");
+  const auto png = dir / "lux.png";
+  const auto r = run_candela("render " + (dir / "wall.json").string() + " -o " + (dir / "wall.exr").string() +
+                                 " --resolution 80x60 --spp 2 --false-colour illuminance " + png.string() +
+                                 " --overlay-probes --overlay-probe-samples 16",
+                             true);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("1 of 2 probe points in view and not hidden (1 hidden behind surfaces"), std::string::npos)
+      << r.out;
+  const PngContents got = read_png(png);
+  const SceneDescription d = load_scene_file((dir / "wall.json").string());
+  const auto& c = *d.camera;
+  const Camera camera(c.position, c.look_at, c.up, c.fov_deg, 80, 60);
+  glm::vec2 seen, behind;
+  ASSERT_TRUE(camera.project(glm::vec3(-1, 0, 0), seen));
+  ASSERT_TRUE(camera.project(glm::vec3(1, 0, 0), behind));
+  EXPECT_EQ(got.image.pixel(static_cast<int>(seen.x), static_cast<int>(seen.y)), kMarkColour);
+  EXPECT_NE(got.image.pixel(static_cast<int>(behind.x), static_cast<int>(behind.y)), kMarkColour);
 }
 
 TEST(app_FalseColourRender, BadOptionsExitWith2NamingTheOption) {
