@@ -1,8 +1,8 @@
 # Google Benchmark programs (CANDELA_BUILD_BENCH), run from the build tree:
 #   build/bench/candela_bench --benchmark_counters_tabular=true    path tracing vs raw Embree (path_tracing_bench.cpp)
-#   build/bench/candela_profile render|replay|image|compare ...     the same work for perf / callgrind
+#   build/bench/candela_profile render|replay|minimal|...           the same work for perf / callgrind
 #   build/bench/candela_<name>                                      every other <name>.cpp with "_bench" in its name
-add_library(candela_bench_support STATIC bench_support.cpp)
+add_library(candela_bench_support STATIC bench_support.cpp minimal_path_tracer.cpp)
 target_link_libraries(candela_bench_support PUBLIC candela::integrators candela::scenes candela::geometry embree TBB::tbb
                       PRIVATE candela_warnings)
 

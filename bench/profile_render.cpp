@@ -8,6 +8,9 @@
 //                                     cornell-mesh-sphere:N adds a sphere of N x N triangles to the box)
 //   candela_profile replay [passes] [threads] [sampler] [scene.json]
 //                                     record once, then replay passes times
+//   candela_profile minimal [passes] [threads=1]   the same passes of bench/minimal_path_tracer.h (one thread)
+//   candela_profile minimal-replay [passes] [threads=1]
+//                                     its rays, recorded once, replayed passes times
 //   candela_profile image FILE SPP SEED           writes each pixel's mean Y and its standard error
 //   candela_profile compare FILE_A FILE_B         how far apart two such images are, in standard errors
 //   candela_profile checksum FILE.exr             a hash of every channel's pixel bits (not the header, which
@@ -23,6 +26,7 @@
 #include <vector>
 
 #include "bench/bench_support.h"
+#include "bench/minimal_path_tracer.h"
 #include "imaging/exr_reader.h"
 #include "integrators/film.h"
 #include "integrators/sampler_kind.h"
@@ -48,6 +52,35 @@ int write_image(const std::string& file, int spp, std::uint64_t seed) {
       out.write(reinterpret_cast<const char*>(v), sizeof(v));
     }
   return out ? 0 : 1;
+}
+
+// The minimal path tracer's passes, or the replay of its rays, timed as render and replay are.
+int minimal(bool replay_rays, int passes) {
+  const CornellBox& box = cornell_box();
+  const MinimalPathTracer tracer(box);
+  std::vector<RecordedRay> rays;
+  if (replay_rays) tracer.render(kMaxDepth, kSeed, &rays);
+  const double wall0 = wall_seconds(), cpu0 = process_cpu_seconds();
+  MinimalRun total;
+  if (replay_rays) {
+    std::uint64_t hits = 0;
+    for (int i = 0; i < passes; ++i) hits += replay(box.scene->geometry().embree_scene(), rays, 1);
+    std::printf("minimal-replay: %zu rays, %llu hits\n", rays.size(), static_cast<unsigned long long>(hits));
+  } else {
+    for (int i = 0; i < passes; ++i) {
+      const MinimalRun r = tracer.render(kMaxDepth, kSeed);
+      total.sum += r.sum;
+      total.rays += r.rays;
+    }
+    const double paths = static_cast<double>(box.camera.width()) * box.camera.height() * passes;
+    std::printf("minimal: mean path radiance %.6g at 550 nm, %.2f rays/path (%llu camera, %llu bounce, %llu shadow)\n",
+                total.sum / paths, static_cast<double>(total.rays.total()) / paths,
+                static_cast<unsigned long long>(total.rays.camera), static_cast<unsigned long long>(total.rays.bounce),
+                static_cast<unsigned long long>(total.rays.shadow));
+  }
+  std::printf("%s: %d passes, 1 thread: %.3f s wall, %.3f s CPU\n", replay_rays ? "minimal-replay" : "minimal", passes,
+              wall_seconds() - wall0, process_cpu_seconds() - cpu0);
+  return 0;
 }
 
 int compare_images(const std::string& a_file, const std::string& b_file) {
@@ -101,8 +134,11 @@ int main(int argc, char** argv) {
   if (mode == "checksum" && argc == 3) return checksum_exr(argv[2]);
   const int passes = argc > 2 ? std::atoi(argv[2]) : 1;
   const int threads = argc > 3 ? std::atoi(argv[3]) : 1;
+  if ((mode == "minimal" || mode == "minimal-replay") && passes >= 1 && threads == 1 && argc <= 4)
+    return minimal(mode == "minimal-replay", passes);
   if ((mode != "render" && mode != "replay") || passes < 1 || threads < 1 || argc > 6) {
     std::fprintf(stderr, "usage: candela_profile render|replay [passes >= 1] [threads >= 1] [sampler] [scene.json]\n"
+                         "       candela_profile minimal|minimal-replay [passes >= 1] [1]\n"
                          "       candela_profile image FILE SPP SEED | compare FILE_A FILE_B | checksum FILE.exr\n");
     return 2;
   }
