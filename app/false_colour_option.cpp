@@ -155,6 +155,7 @@ void write_false_colour(const FalseColourPlan& plan, const Scene& scene, const S
       Ray ray;
       ray.origin = cr.origin;
       ray.direction = to / dist;
+      ray.tmin = cr.tmin;  // what the near clipping plane cuts away hides nothing
       return scene.geometry().occluded(ray, dist * (1.0f - 1e-4f));
     };
     int shown = 0, total = 0, behind = 0;

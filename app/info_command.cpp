@@ -198,6 +198,10 @@ nlohmann::json describe(const SceneDescription& d, const Scene& scene) {
   else
     j["camera"] = {{"resolution", {d.camera->width, d.camera->height}}, {"projection", "perspective"},
                    {"fov_deg", d.camera->fov_deg}};
+  if (d.camera) {
+    j["camera"]["near_m"] = d.camera->clip_near;
+    j["camera"]["far_m"] = std::isfinite(d.camera->clip_far) ? nlohmann::json(d.camera->clip_far) : nlohmann::json(nullptr);
+  }
   j["render"] = {{"spp", d.render.spp}, {"max_depth", d.render.max_depth}, {"seed", d.render.seed}, {"sampler", d.render.sampler},
                  {"wavelengths", to_string(d.render.wavelengths)}};
   const WavelengthDistribution& wl = scene.wavelengths();

@@ -39,10 +39,19 @@ Camera Camera::orthographic(glm::vec3 position, glm::vec3 look_at, glm::vec3 up,
   return c;
 }
 
+Camera Camera::clipped(float near, float far) const {
+  if (!(std::isfinite(near) && near >= 0.0f && far > near))
+    throw std::invalid_argument("camera: clipping planes need 0 <= near < far (near finite)");
+  Camera c = *this;
+  c.clipped_ = near > 0.0f || std::isfinite(far);
+  c.near_ = near, c.far_ = far;
+  return c;
+}
+
 bool Camera::project(const glm::vec3& point, glm::vec2& film) const {
   const glm::vec3 d = point - position_;
   const float z = glm::dot(d, forward_);
-  if (!(z > 0.0f)) return false;
+  if (!(z > 0.0f) || z < near_ || z > far_) return false;
   // The film's half extents at the point's depth, in metres.
   const float depth = projection_ == Projection::orthographic ? 1.0f : z;
   const float sx = glm::dot(d, right_) / (depth * half_height_ * aspect_);

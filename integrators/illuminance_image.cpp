@@ -84,9 +84,7 @@ IlluminanceImage render_illuminance_image(const Scene& scene, const Camera& came
           for (int s = done; s < next; ++s) {
             SampleStream stream(seed, pixel, static_cast<std::uint64_t>(s));
             SampledWavelengths lambda = scene.wavelengths().sample(stream.wavelength_u());
-            Ray ray;
-            ray.origin = cr.origin;
-            ray.direction = cr.direction;
+            Ray ray = cr.ray();
             const auto point = first_diffuse_hit(scene, ray, settings.max_specular_bounces, stream, lambda);
             if (!point) continue;  // this sample's path reached no surface point: not an estimate of one
             const double e = estimator.illuminance(point->position, point->normal, stream).photopic;

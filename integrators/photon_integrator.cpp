@@ -210,9 +210,7 @@ RenderStats PhotonIntegrator::render(const Camera& camera, const RenderSettingsR
           SampledWavelengths lambda = maps.lambda;
           const glm::vec2 film_pos = glm::vec2(static_cast<float>(x), static_cast<float>(y)) + stream.pixel_offset();
           const CameraRay cr = camera.generate_ray(film_pos);
-          Ray ray;
-          ray.origin = cr.origin;
-          ray.direction = cr.direction;
+          Ray ray = cr.ray();
           film.add_sample(x, y, radiance(maps, ray, lambda, stream, rays), lambda);
         }
       camera_rays.fetch_add(rays.camera, std::memory_order_relaxed);

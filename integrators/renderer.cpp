@@ -44,9 +44,7 @@ RenderStats render_image(const Scene& scene, const Camera& camera, const RenderS
             const glm::vec2 film_pos = glm::vec2(static_cast<float>(x), static_cast<float>(y)) + stream.pixel_offset();
             const CameraRay cr = camera.generate_ray(film_pos);
             SampledWavelengths lambda = scene.wavelengths().sample(stream.wavelength_u());
-            Ray ray;
-            ray.origin = cr.origin;
-            ray.direction = cr.direction;
+            Ray ray = cr.ray();
             const SampledSpectrum L = tracer.radiance(ray, lambda, stream, rays, control.observer);
             film.add_sample(x, y, L, lambda);
           }

@@ -3,8 +3,9 @@
 namespace candela {
 
 Camera scene_camera(const CameraDescription& c) {
-  if (c.orthographic) return Camera::orthographic(c.position, c.look_at, c.up, c.view_height, c.width, c.height);
-  return Camera(c.position, c.look_at, c.up, c.fov_deg, c.width, c.height);
+  const Camera camera = c.orthographic ? Camera::orthographic(c.position, c.look_at, c.up, c.view_height, c.width, c.height)
+                                       : Camera(c.position, c.look_at, c.up, c.fov_deg, c.width, c.height);
+  return camera.clipped(c.clip_near, c.clip_far);
 }
 
 }  // namespace candela

@@ -282,9 +282,7 @@ RenderStats SppmIntegrator::render(const Camera& camera, const RenderSettingsRes
         SampleStream stream(settings.seed, p, static_cast<std::uint64_t>(pass));
         SampledWavelengths l = lambda;
         const CameraRay cr = camera.generate_ray(glm::vec2(static_cast<float>(x), static_cast<float>(y)) + stream.pixel_offset());
-        Ray ray;
-        ray.origin = cr.origin;
-        ray.direction = cr.direction;
+        Ray ray = cr.ray();
         ++rays.camera;
         Traced t;
         trace_to_visible(scene_, ray, l, stream, settings_.max_depth, true, rays, t);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 #include <numbers>
@@ -160,6 +161,16 @@ CameraDescription gltf_camera_description(const GltfCamera& c, const std::option
   d.look_at = glm::vec3(position + forward / lf * std::max(1.0, glm::length(position)));
   d.up = glm::vec3(up / lu);
   std::tie(d.width, d.height) = resolution_for(c, resolution, nullptr);
+  // znear and zfar are the camera's clipping planes (zfar 0: none, perspective only).
+  d.clip_near = static_cast<float>(c.znear);
+  d.clip_far = c.zfar > 0.0 ? static_cast<float>(c.zfar) : std::numeric_limits<float>::infinity();
+  if (!std::isfinite(d.clip_near))
+    fail(orthographic ? "orthographic.znear" : "perspective.znear",
+         "expected a near-plane distance single precision can hold, got " + number_text(c.znear));
+  if (!(d.clip_far > d.clip_near))  // apart in double, equal in float
+    fail(orthographic ? "orthographic.zfar" : "perspective.zfar",
+         "expected a far-plane distance above znear (" + number_text(c.znear) + ") in single precision, got " +
+             number_text(c.zfar));
   const double aspect = static_cast<double>(d.width) / d.height;
   if (orthographic) {
     d.orthographic = true;
@@ -259,7 +270,10 @@ void choose_gltf_camera(const std::optional<GltfCameraRequest>& request, SceneDe
                      (d.orthographic ? ", orthographic, a view 2 ymag = " + number_text(d.view_height) + " m high"
                                      : ", vertical field of view yfov " + number_text(chosen->yfov) + " rad = " +
                                            number_text(d.fov_deg) + " degrees") +
-                     ", " + std::to_string(d.width) + "x" + std::to_string(d.height) + " (" + why + ")";
+                     ", clipped to " + number_text(d.clip_near) + " .. " +
+                     (std::isfinite(d.clip_far) ? number_text(d.clip_far) : std::string("infinity")) +
+                     " m along the view (znear, zfar), " + std::to_string(d.width) + "x" + std::to_string(d.height) +
+                     " (" + why + ")";
   if (!request) text += "; the scene gives no camera, so the first glTF camera is used";
   if (candidates.size() > 1)
     text += "; " + available() + " (choose with \"camera\": {\"gltf\": index or name} in a scene file)";

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <glm/vec3.hpp>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -33,6 +34,8 @@ struct CameraDescription {
   // "projection": "orthographic" makes the view a parallel projection view_height metres high (plans, elevations).
   bool orthographic = false;
   float view_height = 0.0f;  // m; orthographic only
+  // Clipping planes, m along the view direction from position: camera rays see only what lies between them.
+  float clip_near = 0.0f, clip_far = std::numeric_limits<float>::infinity();
   int width = 512, height = 512;
 };
 

@@ -54,6 +54,15 @@ CameraDescription parse_camera(JsonObject o) {
   if (!(glm::length(view) > 0.0f)) o.fail("look_at", "a point other than camera.position (the view direction is zero)");
   if (!(glm::length(glm::cross(glm::normalize(view), c.up)) > 1e-6f * glm::length(c.up)))
     o.fail("up", "a direction neither zero nor parallel to the view direction (look_at - position)");
+  c.clip_near = static_cast<float>(o.number_or("near", 0.0, {0.0, 1e30}));
+  if (o.has("far")) {
+    c.clip_far = static_cast<float>(o.number("far", {0.0, 1e30, true}));
+    if (!(c.clip_far > c.clip_near)) {
+      std::ostringstream near;
+      near << c.clip_near;
+      o.fail("far", "a far clipping plane beyond near (" + near.str() + " m)");
+    }
+  }
   if (o.has("resolution")) {
     const auto r = o.numbers("resolution", {1.0, 65536.0});
     if (r.size() != 2 || r[0] != static_cast<int>(r[0]) || r[1] != static_cast<int>(r[1]))

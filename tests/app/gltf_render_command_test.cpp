@@ -178,6 +178,18 @@ TEST(GltfRenderCommand, OrthographicGltfCameraPutsTheQuadOnItsPixels) {
   EXPECT_EQ(quad.pixels, 256);
   EXPECT_LT(std::abs(quad.value - 50.0), 4.0 * quad.sigma + 1e-4) << quad.value << " +- " << quad.sigma;
   std::cout << "[ figures  ] orthographic: quad " << quad.value << " +- " << quad.sigma << " cd/m2 for 50\n";
+  // znear is a clipping plane: at 3.5 m (the quad is 3 m away) the quad is cut away and every pixel sees the sky.
+  g.doc["cameras"][0]["orthographic"]["znear"] = 3.5;
+  GltfBuilder::write(dir / "plan.gltf", g.gltf_text());
+  const auto c = test::run_candela("render " + (dir / "scene.json").string() + " -o " + (dir / "c.exr").string() +
+                                       " --resolution 48x32",
+                                   true);
+  ASSERT_EQ(c.exit_code, 0) << c.out;
+  const Image clipped = read(dir / "c.exr");
+  int sky = 0;
+  for (int row = 0; row < clipped.height; ++row)
+    for (int x = 0; x < clipped.width; ++x) sky += clipped.at(x, row) > 75.0;  // the quad's pixels were 50
+  EXPECT_EQ(sky, 48 * 32) << c.out;
 }
 
 // The position a stated default camera gives ("position (x, y, z)").

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -71,6 +73,85 @@ TEST(Camera, ProjectInvertsGenerateRay) {
     }
   }
   std::printf("[ figures  ] worst round trip %.2g pixels\n", worst);
+}
+
+// Clipping planes: a camera ray's tmin and tmax reach the planes near and far metres along the view direction, for
+// both projections; points before near or beyond far do not project; bad planes throw.
+TEST(Camera, ClippingPlanesBoundEveryCameraRay) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  const glm::vec3 position(1, 2, 3), look_at(0, 0, 0), up(0, 1, 0);
+  const glm::vec3 forward = glm::normalize(look_at - position);
+  const Camera cameras[2] = {Camera(position, look_at, up, 90.0f, 32, 24).clipped(0.5f, 4.0f),
+                             Camera::orthographic(position, look_at, up, 2.0f, 32, 24).clipped(0.5f, 4.0f)};
+  for (const Camera& c : cameras)
+    for (int k = 0; k < 500; ++k) {
+      const CameraRay r = c.generate_ray({32.0f * u(rng), 24.0f * u(rng)});
+      EXPECT_NEAR(glm::dot(r.origin + r.tmin * r.direction - position, forward), 0.5f, 1e-5f);
+      EXPECT_NEAR(glm::dot(r.origin + r.tmax * r.direction - position, forward), 4.0f, 1e-5f);
+      const Ray ray = r.ray();
+      EXPECT_EQ(ray.tmin, r.tmin);
+      EXPECT_EQ(ray.tmax, r.tmax);
+      glm::vec2 film;
+      const float t = r.tmin + (r.tmax - r.tmin) * u(rng);
+      EXPECT_TRUE(c.project(r.origin + t * r.direction, film));
+      EXPECT_FALSE(c.project(r.origin + 0.9f * r.tmin * r.direction, film));
+      EXPECT_FALSE(c.project(r.origin + 1.1f * r.tmax * r.direction, film));
+    }
+  const CameraRay plain = Camera(position, look_at, up, 90.0f, 32, 24).generate_ray({3, 4});
+  EXPECT_EQ(plain.tmin, 0.0f);
+  EXPECT_EQ(plain.tmax, std::numeric_limits<float>::infinity());
+  const Camera c(position, look_at, up, 90.0f, 32, 24);
+  EXPECT_THROW(c.clipped(-1.0f, 2.0f), std::invalid_argument);
+  EXPECT_THROW(c.clipped(2.0f, 2.0f), std::invalid_argument);
+  EXPECT_THROW(c.clipped(NAN, 2.0f), std::invalid_argument);
+  EXPECT_THROW(c.clipped(INFINITY, INFINITY), std::invalid_argument);
+  EXPECT_NO_THROW(c.clipped(0.0f, INFINITY));
+}
+
+double floor_pixel_luminance(int px, int py);  // below: the lit floor's exact pixel luminance
+
+// A section view: the lit floor below, an opaque ceiling (facing down, unlit from above) between it and an
+// orthographic camera above. Without clipping the camera sees the ceiling's dark back; with the near plane past the
+// ceiling it sees the floor, lit exactly as without the ceiling (which is above the light, so it casts no shadow on
+// the floor; direct light only).
+TEST(Camera, NearClippingPlaneCutsAwayWhatHidesTheFloor) {
+  const std::string scene = R"({
+    "camera": {"projection": "orthographic", "view_height": 2, "position": [0, 3, 0], "look_at": [0, 0, 0],
+               "up": [0, 0, -1], "resolution": [24, 16]CLIP},
+    "materials": {"floor": {"type": "lambert", "reflectance": 0.5}},
+    "shapes": [
+      {"type": "rectangle", "corner": [-5, 0, -5], "edge1": [0, 0, 10], "edge2": [10, 0, 0], "material": "floor"},
+      {"type": "rectangle", "corner": [-5, 2.5, -5], "edge1": [10, 0, 0], "edge2": [0, 0, 10], "material": "floor"}],
+    "lights": [{"type": "point", "position": [0, 2, 0], "spectrum": "D65", "intensity": 100}]
+  })";
+  const auto render = [&](const std::string& clip) {
+    std::string text = scene;
+    text.replace(text.find("CLIP"), 4, clip);
+    const SceneDescription d = parse_scene(text, "section.json");
+    const auto built = Scene::build(d);
+    Film film(24, 16);
+    RenderSettingsResolved s;
+    s.spp = 64;
+    s.tracer.max_depth = 1;
+    s.seed = 7;
+    render_image(*built, scene_camera(*d.camera), s, film, {});
+    return film;
+  };
+  const Film closed = render(""), cut = render(R"(, "near": 0.6)");
+  double worst = 0.0;
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 24; ++x) {
+      double a[3], b[3];
+      closed.xyz(x, y, a);
+      cut.xyz(x, y, b);
+      EXPECT_EQ(a[1], 0.0) << x << "," << y;  // the ceiling's unlit top
+      const double exact = floor_pixel_luminance(x, y);
+      worst = std::max(worst, std::abs(b[1] / exact - 1.0));
+      EXPECT_LT(std::abs(b[1] - exact), 4.5 * cut.y_standard_error(x, y)) << x << "," << y;
+    }
+  std::printf("[ figures  ] section view: every pixel within %.2g of the floor's exact luminance\n", worst);
+  EXPECT_LT(worst, 3e-3);
 }
 
 // A Lambertian floor (rho = 0.5, y = 0) under a point light of I = 100 cd at height h = 2 m, seen straight down

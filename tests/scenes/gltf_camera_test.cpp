@@ -94,9 +94,13 @@ TEST(GltfCamera, OrthographicCameraGivesAViewTwoYmagHigh) {
   EXPECT_NEAR(d.camera->position.z, 3.0, 1e-6);
   EXPECT_NEAR(view_direction(*d.camera).z, -1.0, 1e-6);
   const std::string text = stated(d, "candela.gltfCamera");
-  EXPECT_NE(text.find("orthographic, a view 2 ymag = 1.5 m high, 1024x512 (512 high, the width from xmag / ymag 2)"),
+  EXPECT_NE(text.find("orthographic, a view 2 ymag = 1.5 m high, clipped to 0 .. 9 m along the view (znear, zfar), "
+                      "1024x512 (512 high, the width from xmag / ymag 2)"),
             std::string::npos)
       << text;
+  // znear and zfar are its clipping planes.
+  EXPECT_EQ(d.camera->clip_near, 0.0f);
+  EXPECT_EQ(d.camera->clip_far, 9.0f);
   const SceneDescription sized = test::load(dir, R"({"camera": {"gltf": "Plan", "resolution": [64, 64]},
     "shapes": [{"type": "gltf", "file": "plan.gltf"}]})");
   EXPECT_EQ(sized.camera->width, 64);
@@ -118,6 +122,9 @@ TEST(GltfCamera, SceneChoosesByIndexOrByCameraOrNodeName) {
     EXPECT_FLOAT_EQ(d.camera->fov_deg, static_cast<float>(0.2 * 180.0 / kPi)) << camera;
     EXPECT_EQ(d.camera->width, 512) << camera;  // no aspectRatio: square
     EXPECT_EQ(d.camera->height, 512) << camera;
+    // The perspective camera's znear is its near clipping plane; without zfar there is no far one.
+    EXPECT_FLOAT_EQ(d.camera->clip_near, 0.01f) << camera;  // add_perspective_camera's znear
+    EXPECT_EQ(d.camera->clip_far, std::numeric_limits<float>::infinity()) << camera;
   }
   const SceneDescription first = test::load(dir, with_camera(R"("gltf")"));
   EXPECT_NEAR(first.camera->position.x, 3.0, 1e-6);

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <string>
 
 #include "scenes/scene_description.h"
@@ -75,6 +76,19 @@ TEST(SceneCamera, OrthographicCamerasTakeAViewHeightInsteadOfAFieldOfView) {
             "takes \"fov\"), got 2");
   EXPECT_EQ(error_of(R"({"projection": "fisheye"})"),
             "cam.json: camera.projection: expected \"perspective\" or \"orthographic\", got \"fisheye\"");
+}
+
+TEST(SceneCamera, ClippingPlanesAreDistancesAlongTheView) {
+  const SceneDescription d = parse_scene(R"({"camera": {"near": 0.5, "far": 12}})", "cam.json");
+  EXPECT_EQ(d.camera->clip_near, 0.5f);
+  EXPECT_EQ(d.camera->clip_far, 12.0f);
+  const SceneDescription none = parse_scene(R"({"camera": {}})", "cam.json");
+  EXPECT_EQ(none.camera->clip_near, 0.0f);
+  EXPECT_EQ(none.camera->clip_far, std::numeric_limits<float>::infinity());
+  EXPECT_EQ(error_of(R"({"near": -1})"), "cam.json: camera.near: expected a finite number in [0, 1e+30], got -1");
+  EXPECT_EQ(error_of(R"({"far": 0})"), "cam.json: camera.far: expected a finite number in (0, 1e+30], got 0");
+  EXPECT_EQ(error_of(R"({"near": 2, "far": 2})"),
+            "cam.json: camera.far: expected a far clipping plane beyond near (2 m), got 2");
 }
 
 }  // namespace
