@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "app/integrator_options.h"
+#include "app/light_selection_option.h"
 #include "app/reference_image_error.h"
 #include "app/resolution_option.h"
 #include "imaging/atomic_file.h"
@@ -46,6 +47,7 @@ struct ConvergeOptions {
   std::string csv, plot, reference, resolution;
   std::uint64_t seed = 0;
   int threads = 0;
+  std::string light_selection = "power";  // next-event estimation of the image runs (probes sample every light)
   IntegratorOptions integrator;  // the photon and sppm parameters, for every run that uses them
 };
 
@@ -320,7 +322,7 @@ int run(const ConvergeOptions& opt) {
       std::cerr << "candela converge: warning: no probe has a \"reference\": rows carry values and standard errors, "
                    "but no rel_error\n";
   }
-  const auto scene = Scene::build(d);
+  const auto scene = Scene::build(d, parse_light_selection(opt.light_selection));
   for (const auto& w : scene->warnings()) std::cerr << "candela converge: warning: " << w << "\n";
 
   std::vector<Row> rows;
@@ -374,6 +376,7 @@ void add_converge_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--reference", opt->reference, "Compare images with this deep reference render (an EXR from candela render)");
   cmd->add_option("--resolution", opt->resolution, "With --reference: image size WIDTHxHEIGHT (overrides the scene's camera)");
   cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str();
+  add_light_selection_option(*cmd, opt->light_selection);
   cmd->add_option("--threads", opt->threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
   add_integrator_options(*cmd, opt->integrator);
   cmd->callback([opt, &exit_code] {

@@ -22,6 +22,7 @@
 #include "imaging/ocio_config.h"
 #include "imaging/png_writer.h"
 #include "app/false_colour_option.h"
+#include "app/light_selection_option.h"
 #include "app/integrator_options.h"
 #include "app/memory_check.h"
 #include "app/numeric_option.h"
@@ -128,7 +129,7 @@ int run(const RenderOptions& opt, const StopSignals& signals) {
                     opt.exposure_ev ? Exposure::manual(*opt.exposure_ev) : Exposure::automatic());
   }
   apply_wavelength_option(opt.integrator, d);
-  const auto scene = Scene::build(d, opt.light_selection == "uniform" ? LightSelection::uniform : LightSelection::power);
+  const auto scene = Scene::build(d, parse_light_selection(opt.light_selection));
   for (const auto& w : scene->warnings()) std::cerr << "candela render: warning: " << w << "\n";
   const auto& c = *d.camera;
   const Camera camera = [&] {
@@ -308,10 +309,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--display", opt->display, "OCIO display for the preview")->capture_default_str();
   cmd->add_option("--view", opt->view, "OCIO view for the preview")->capture_default_str();
   cmd->add_option("--exposure", opt->exposure_ev, "Preview exposure in EV (default: automatic)")->check(number_in(-64.0, 64.0));
-  cmd->add_option("--light-selection", opt->light_selection,
-                  "Next-event light choice: power (proportional to radiant power) or uniform")
-      ->check(CLI::IsMember({"power", "uniform"}))
-      ->capture_default_str();
+  add_light_selection_option(*cmd, opt->light_selection);
   add_integrator_options(*cmd, opt->integrator);
   add_false_colour_options(*cmd, opt->false_colour);
   cmd->add_option("--part", opt->part,

@@ -11,12 +11,14 @@ SampledSpectrum estimate_direct_light(const Scene& scene, const ShadingPoint& po
                                       RayObserver* observer, const VisibilityHint* hint) {
   const LightSampler& sampler = scene.light_sampler();
   if (sampler.size() == 0) return SampledSpectrum(0.0f);
-  // With one light the choice does not depend on u: its dimension is skipped, not computed (the same values).
-  const auto choice = sampler.size() == 1 ? (stream.skip_1d(), sampler.sample(0.0f)) : sampler.sample(stream.next_1d());
-  const glm::vec2 u_light = stream.next_2d();
-  if (!choice.light || !(choice.probability > 0.0f)) return SampledSpectrum(0.0f);
   const SurfaceHit& hit = *point.hit;
   const LightSampleContext ctx{hit.position, hit.geometric_normal};
+  // With one light the choice does not depend on u: its dimension is skipped, not computed (the same values).
+  const auto choice = sampler.size() == 1 ? (stream.skip_1d(), sampler.sample(0.0f))
+                      : sampler.spatial() ? sampler.sample(ctx, stream.next_1d())
+                                          : sampler.sample(stream.next_1d());
+  const glm::vec2 u_light = stream.next_2d();
+  if (!choice.light || !(choice.probability > 0.0f)) return SampledSpectrum(0.0f);
   const auto ls = choice.light->sample_li(ctx, u_light, lambda);
   if (!ls || !(ls->pdf > 0.0f)) return SampledSpectrum(0.0f);
   const glm::vec3 wi = point.frame.to_local(ls->wi);

@@ -19,11 +19,26 @@ constexpr int kLightPointSet = 2, kDirectionSet = 4;
 PathTracer::PathTracer(const Scene& scene, PathTracerSettings settings) : scene_(scene), settings_(settings) {
   const LightSampler& sampler = scene_.light_sampler();
   emitter_probability_.assign(scene_.geometry().shape_count(), 0.0f);
+  emitter_light_.assign(scene_.geometry().shape_count(), 0);
   for (std::uint32_t i = 0; i < emitter_probability_.size(); ++i)
-    if (const AreaLight* emitter = scene_.binding(i).emitter)
-      emitter_probability_[i] = sampler.probability(scene_.light_index(emitter));
-  for (const InfiniteLight* light : scene_.infinite_lights())
-    infinite_probability_.push_back(sampler.probability(scene_.light_index(light)));
+    if (const AreaLight* emitter = scene_.binding(i).emitter) {
+      emitter_light_[i] = scene_.light_index(emitter);
+      emitter_probability_[i] = sampler.probability(emitter_light_[i]);
+    }
+  for (const InfiniteLight* light : scene_.infinite_lights()) {
+    infinite_light_.push_back(scene_.light_index(light));
+    infinite_probability_.push_back(sampler.probability(infinite_light_.back()));
+  }
+}
+
+float PathTracer::emitter_choice_probability(std::uint32_t shape, const LightSampleContext& ctx) const {
+  const LightSampler& sampler = scene_.light_sampler();
+  return sampler.spatial() ? sampler.probability(ctx, emitter_light_[shape]) : emitter_probability_[shape];
+}
+
+float PathTracer::infinite_choice_probability(std::size_t i, const LightSampleContext& ctx) const {
+  const LightSampler& sampler = scene_.light_sampler();
+  return sampler.spatial() ? sampler.probability(ctx, infinite_light_[i]) : infinite_probability_[i];
 }
 
 SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, SampleStream& stream) const {
@@ -60,7 +75,7 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
         if (depth == 0 || specular_bounce) {
           L += beta * le;
         } else {
-          const float light_pdf = infinite_probability_[i] * infinite[i]->pdf_li(prev_ctx, ray.direction);
+          const float light_pdf = infinite_choice_probability(i, prev_ctx) * infinite[i]->pdf_li(prev_ctx, ray.direction);
           L += beta * le * power_heuristic(prev_bsdf_pdf, light_pdf);
         }
       }
@@ -73,7 +88,7 @@ SampledSpectrum PathTracer::radiance(Ray ray, SampledWavelengths& lambda, Sample
         if (depth == 0 || specular_bounce) {
           L += beta * le;
         } else {
-          const float light_pdf = emitter_probability_[hit->shape_index] *
+          const float light_pdf = emitter_choice_probability(hit->shape_index, prev_ctx) *
                                   binding.emitter->pdf_li(prev_ctx, hit->position, hit->geometric_normal);
           L += beta * le * power_heuristic(prev_bsdf_pdf, light_pdf);
         }

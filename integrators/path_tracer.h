@@ -50,11 +50,15 @@ class PathTracer {
  private:
   const Scene& scene_;
   PathTracerSettings settings_;
-  // For MIS, precomputed: the probability that next-event estimation picks the
-  // emitter of each shape (indexed by shape index), and each light at infinity
-  // (indexed as scene.infinite_lights()).
-  std::vector<float> emitter_probability_;
+  // For MIS: the probability that next-event estimation at the previous vertex (ctx) picked the emitter of this
+  // shape, or the i-th light at infinity (as scene.infinite_lights()); precomputed unless the light sampler is
+  // spatial.
+  float emitter_choice_probability(std::uint32_t shape, const LightSampleContext& ctx) const;
+  float infinite_choice_probability(std::size_t i, const LightSampleContext& ctx) const;
+
+  std::vector<float> emitter_probability_;  // by shape index
   std::vector<float> infinite_probability_;
+  std::vector<std::size_t> emitter_light_, infinite_light_;  // their indices in the light sampler
 };
 
 }  // namespace candela

@@ -1,6 +1,9 @@
 #include "lights/area_light.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <variant>
 #include <glm/geometric.hpp>
 #include <numbers>
 #include <sstream>
@@ -109,6 +112,28 @@ std::optional<LightLeSample> AreaLight::sample_le(const glm::vec2& u_position, c
   s.pdf_direction = cosine_hemisphere_pdf(local.z) * side_probability;
   s.cos_emission = local.z;  // cos between n and the direction, >= 0 by construction
   return s;
+}
+
+std::optional<LightBounds> AreaLight::bounds() const {
+  LightBounds b;
+  const Shape& shape = geometry_->shape(shape_index_);
+  if (const auto* r = std::get_if<Rectangle>(&shape)) {
+    b.centre = r->corner + 0.5f * (r->edge1 + r->edge2);
+    b.radius = 0.5f * glm::length(r->edge1 + r->edge2);
+    b.radius = std::max(b.radius, 0.5f * glm::length(r->edge1 - r->edge2));
+  } else if (const auto* d = std::get_if<Disk>(&shape)) {
+    b.centre = d->center, b.radius = d->radius;
+  } else if (const auto* s = std::get_if<Sphere>(&shape)) {
+    b.centre = s->center, b.radius = s->radius;
+  } else {
+    const auto& mesh = std::get<TriangleMesh>(shape);
+    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+    for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    b.centre = 0.5f * (lo + hi), b.radius = 0.5f * glm::length(hi - lo);
+  }
+  b.radius *= 1.0f + 1e-5f;  // float rounding of the centre
+  b.peak_intensity = radiant_power() / ((two_sided_ ? 2.0 : 1.0) * std::numbers::pi);
+  return b;
 }
 
 double AreaLight::radiant_power() const {

@@ -48,6 +48,9 @@ class AreaLight final : public Light {
   std::optional<LightLeSample> sample_le(const glm::vec2& u_position, const glm::vec2& u_direction,
                                          const SampledWavelengths& lambda) const override;
   double radiant_power() const override;
+  // The shape's bounding sphere; a Lambertian emitter's peak intensity L A is its power over pi (one side) or
+  // 2 pi (two sides).
+  std::optional<LightBounds> bounds() const override;
   Spectrum emission_spectrum() const override { return radiance_.spectrum(); }
   LuminousFlux luminous_flux() const override;
   bool is_delta() const override { return false; }

@@ -132,6 +132,10 @@ std::optional<LightLeSample> CieOvercastSky::sample_le(const glm::vec2& u_positi
   return s;
 }
 
+double CieOvercastSky::irradiance_bound() const {
+  return kSkySolidAngleIntegral * zenith_ * integrate(shape_, kLambdaMin, kLambdaMax);
+}
+
 double CieOvercastSky::radiant_power() const {
   const double r = radius_;
   return std::numbers::pi * r * r * kSkySolidAngleIntegral * zenith_ * integrate(shape_, kLambdaMin, kLambdaMax);

@@ -71,6 +71,7 @@ class CieOvercastSky final : public InfiniteLight {
   std::optional<LightLeSample> sample_le(const glm::vec2& u_position, const glm::vec2& u_direction,
                                          const SampledWavelengths& lambda) const override;
   double radiant_power() const override;
+  double irradiance_bound() const override;  // on a horizontal plane: radiant_power over the disk pi r^2
   Spectrum emission_spectrum() const override { return shape_; }
   LuminousFlux luminous_flux() const override;
   bool is_delta() const override { return false; }

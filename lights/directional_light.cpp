@@ -134,6 +134,8 @@ std::optional<LightLeSample> DirectionalLight::sample_le(const glm::vec2& u_posi
   return s;
 }
 
+double DirectionalLight::irradiance_bound() const { return integrate(irradiance_, kLambdaMin, kLambdaMax); }
+
 double DirectionalLight::radiant_power() const {
   const double r = radius_;
   return std::numbers::pi * r * r * integrate(irradiance_, kLambdaMin, kLambdaMax);

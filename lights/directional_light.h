@@ -75,6 +75,7 @@ class DirectionalLight final : public InfiniteLight {
                                          const SampledWavelengths& lambda) const override;
   // E over the scene's bounding disk: E pi r^2.
   double radiant_power() const override;
+  double irradiance_bound() const override;  // the irradiance on a plane facing it
   Spectrum emission_spectrum() const override { return irradiance_; }
   LuminousFlux luminous_flux() const override;
   bool is_delta() const override { return solid_angle_ <= 0.0; }

@@ -162,6 +162,10 @@ float GoniometricLight::pdf_le_direction(const glm::vec3& w) const {
 
 double GoniometricLight::radiant_power() const { return table_.luminous_flux() * shape_integral_; }
 
+std::optional<LightBounds> GoniometricLight::bounds() const {
+  return LightBounds{position_, 0.0f, table_.max_intensity() * shape_integral_};
+}
+
 LuminousFlux GoniometricLight::luminous_flux() const { return {table_.luminous_flux()}; }
 
 std::string GoniometricLight::describe() const {

@@ -100,6 +100,7 @@ class GoniometricLight final : public Light {
   std::optional<LightLeSample> sample_le(const glm::vec2& u_position, const glm::vec2& u_direction,
                                          const SampledWavelengths& lambda) const override;
   double radiant_power() const override;
+  std::optional<LightBounds> bounds() const override;  // the table's peak intensity
   Spectrum emission_spectrum() const override { return shape_; }
   LuminousFlux luminous_flux() const override;
   bool is_delta() const override { return true; }

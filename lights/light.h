@@ -64,6 +64,15 @@ struct LightLeSample {
   }
 };
 
+// Where a light at a finite distance is and how strongly it can shine: every emitting point lies within radius of
+// centre, and no direction gets more than peak_intensity (W/sr over the transported range). The spatial light
+// sampler weighs the light by peak_intensity / distance^2 from a shading point.
+struct LightBounds {
+  glm::vec3 centre{0.0f};
+  float radius = 0.0f;
+  double peak_intensity = 0.0;
+};
+
 class Light {
  public:
   virtual ~Light() = default;
@@ -85,6 +94,12 @@ class Light {
 
   virtual bool is_delta() const = 0;
   virtual std::string describe() const = 0;
+
+  // For the spatial light sampler (light_sampler.h). A light at a finite distance gives its bounds; a light at
+  // infinity (environment, sun, sky) gives none and instead the most irradiance it gives any point,
+  // W m^-2 over the transported range (irradiance_bound).
+  virtual std::optional<LightBounds> bounds() const { return std::nullopt; }
+  virtual double irradiance_bound() const { return 0.0; }
 };
 
 }  // namespace candela

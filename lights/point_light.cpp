@@ -34,6 +34,10 @@ std::optional<LightLeSample> PointLight::sample_le(const glm::vec2&, const glm::
   return s;
 }
 
+std::optional<LightBounds> PointLight::bounds() const {
+  return LightBounds{position_, 0.0f, radiant_power() / (4.0 * std::numbers::pi)};
+}
+
 double PointLight::radiant_power() const {
   return 4.0 * std::numbers::pi * integrate(intensity_.spectrum(), kLambdaMin, kLambdaMax);
 }

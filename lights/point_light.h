@@ -18,6 +18,7 @@ class PointLight final : public Light {
   std::optional<LightLeSample> sample_le(const glm::vec2& u_position, const glm::vec2& u_direction,
                                          const SampledWavelengths& lambda) const override;
   double radiant_power() const override;
+  std::optional<LightBounds> bounds() const override;  // isotropic: the power over 4 pi
   Spectrum emission_spectrum() const override { return intensity_.spectrum(); }
   LuminousFlux luminous_flux() const override;
   bool is_delta() const override { return true; }

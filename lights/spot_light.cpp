@@ -83,6 +83,10 @@ std::optional<LightLeSample> SpotLight::sample_le(const glm::vec2&, const glm::v
   return s;
 }
 
+std::optional<LightBounds> SpotLight::bounds() const {
+  return LightBounds{position_, 0.0f, integrate(intensity_, kLambdaMin, kLambdaMax)};
+}
+
 double SpotLight::radiant_power() const {
   return spot_beam_solid_angle(cone_angle_, falloff_start_) * integrate(intensity_, kLambdaMin, kLambdaMax);
 }

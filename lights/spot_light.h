@@ -37,6 +37,7 @@ class SpotLight final : public Light {
   std::optional<LightLeSample> sample_le(const glm::vec2& u_position, const glm::vec2& u_direction,
                                          const SampledWavelengths& lambda) const override;
   double radiant_power() const override;
+  std::optional<LightBounds> bounds() const override;  // the intensity on the axis
   Spectrum emission_spectrum() const override { return intensity_; }
   LuminousFlux luminous_flux() const override;
   bool is_delta() const override { return true; }

@@ -69,6 +69,10 @@ std::optional<LightLeSample> UniformEnvironment::sample_le(const glm::vec2& u_po
   return s;
 }
 
+double UniformEnvironment::irradiance_bound() const {
+  return std::numbers::pi * integrate(radiance_.spectrum(), kLambdaMin, kLambdaMax);
+}
+
 double UniformEnvironment::radiant_power() const {
   // Power entering the bounding sphere: from each direction (4 pi sr) radiance L crosses the sphere's
   // cross-section pi r^2, so 4 pi^2 r^2 L: the expectation of sample_le's weights L / (pdf_pos pdf_dir).

@@ -25,6 +25,7 @@ class UniformEnvironment final : public InfiniteLight {
   std::optional<LightLeSample> sample_le(const glm::vec2& u_position, const glm::vec2& u_direction,
                                          const SampledWavelengths& lambda) const override;
   double radiant_power() const override;
+  double irradiance_bound() const override;  // pi L: a hemisphere of it
   Spectrum emission_spectrum() const override { return radiance_.spectrum(); }
   LuminousFlux luminous_flux() const override;
   bool is_delta() const override { return false; }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numbers>
+#include <vector>
 
 #include "lights/point_light.h"
 #include "lights/uniform_environment.h"
@@ -54,6 +55,62 @@ TEST(LightSampler, PowerProportionalSelection) {
   const LightSampler uniform({&a, &b}, LightSelection::uniform);
   EXPECT_NEAR(uniform.probability(1), 0.5f, 1e-6f);
   EXPECT_EQ(LightSampler().sample(0.5f).light, nullptr);
+}
+
+// Spatial selection: each light weighs peak intensity |cos| / d^2 (with a share of the power choice kept), the
+// probabilities of a point sum to 1, every light keeps at least its share of the power choice, and sample(ctx, u)
+// over 200 000 evenly spaced u picks each light as often as probability(ctx, i) says (to the grid's step).
+TEST(LightSampler, SpatialSelectionFollowsTheInverseSquareLaw) {
+  const PointLight a({0, 1, 0}, constant_spectrum(1.0)), b({4, 1, 0}, constant_spectrum(1.0)),
+      c({-3, 1, 2}, constant_spectrum(5.0));
+  const UniformEnvironment sky(constant_spectrum(1e-3), {0, 0, 0}, 20.0f);
+  const std::vector<const Light*> lights{&a, &b, &c, &sky};
+  const LightSampler spatial(lights, LightSelection::spatial), power(lights, LightSelection::power);
+  ASSERT_TRUE(spatial.spatial());
+  EXPECT_FALSE(power.spatial());
+  for (const glm::vec3 p : {glm::vec3(0, 0, 0), glm::vec3(4, 0, 0), glm::vec3(-3, 0.9f, 2), glm::vec3(50, 0, 0)}) {
+    SCOPED_TRACE(p.x);
+    const LightSampleContext ctx{p, {0, 1, 0}};
+    double sum = 0.0, weights = 0.0;
+    std::vector<double> w;
+    for (const Light* l : lights) {
+      const auto bounds = l->bounds();
+      // Point lights: the exact irradiance up to a constant, I |cos| / d^2.
+      const glm::dvec3 to = bounds ? glm::dvec3(bounds->centre) - glm::dvec3(p) : glm::dvec3(0.0);
+      const double d2 = glm::dot(to, to), cosine = bounds ? std::abs(to.y) / std::sqrt(d2) : 0.0;
+      w.push_back(bounds ? bounds->peak_intensity * cosine / d2 : l->irradiance_bound());
+      weights += w.back();
+    }
+    constexpr double kShare = LightSampler::kSpatialPowerShare;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      const double expected = (1.0 - kShare) * w[i] / weights + kShare * power.probability(i);
+      EXPECT_NEAR(spatial.probability(ctx, i), expected, 1e-6 * expected + 1e-12) << i;
+      EXPECT_GE(spatial.probability(ctx, i), 0.999f * static_cast<float>(kShare) * power.probability(i)) << i;
+      sum += spatial.probability(ctx, i);
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-6);
+    constexpr int kN = 200000;
+    std::vector<int> count(lights.size(), 0);
+    for (int k = 0; k < kN; ++k) {
+      const auto choice = spatial.sample(ctx, (static_cast<float>(k) + 0.5f) / kN);
+      ASSERT_NE(choice.light, nullptr);
+      EXPECT_EQ(choice.light, lights[choice.index]);
+      EXPECT_FLOAT_EQ(choice.probability, spatial.probability(ctx, choice.index));
+      ++count[choice.index];
+    }
+    for (std::size_t i = 0; i < lights.size(); ++i)
+      EXPECT_NEAR(static_cast<double>(count[i]) / kN, spatial.probability(ctx, i), 3.0 / kN) << i;
+  }
+  // Under light a, a is the likely choice (light c, 5 times as strong, is 3.7 m away); under b, b.
+  EXPECT_GT(spatial.probability({{0, 0, 0}, {0, 1, 0}}, 0), 0.6f);
+  EXPECT_GT(spatial.probability({{4, 0, 0}, {0, 1, 0}}, 1), 0.6f);
+  EXPECT_LT(spatial.probability({{4, 0, 0}, {0, 1, 0}}, 0), 0.1f);
+  // The other selections ignore the point.
+  const LightSampleContext far{{50, 0, 0}, {0, 1, 0}};
+  for (float u : {0.05f, 0.3f, 0.7f, 0.95f}) {
+    EXPECT_EQ(power.sample(far, u).index, power.sample(u).index);
+    EXPECT_EQ(power.probability(far, 2), power.probability(2));
+  }
 }
 
 }  // namespace
