@@ -81,21 +81,31 @@ float LightSampler::probability(const LightSampleContext& ctx, std::size_t i) co
 
 LightSampler::Choice LightSampler::sample(const LightSampleContext& ctx, float u) const {
   if (!spatial()) return sample(u);
-  const double total = spatial_total(ctx);
+  // The weights, kept for the scan below when there are few enough lights (else computed again).
+  constexpr std::size_t kKept = 64;
+  double kept[kKept];
+  const bool keep = lights_.size() <= kKept;
+  double total = 0.0;
+  for (std::size_t k = 0; k < lights_.size(); ++k) {
+    const double w = spatial_weight(ctx, k);
+    if (keep) kept[k] = w;
+    total += w;
+  }
+  const auto weight_of = [&](std::size_t k) { return keep ? kept[k] : spatial_weight(ctx, k); };
   std::size_t i = 0;
   double weight = 0.0;
   if (!(total > 0.0) || u < kSpatialPowerShare) {
     // The power-proportional share (or all of it when no light has a spatial weight here).
     const float v = total > 0.0 ? static_cast<float>(u / kSpatialPowerShare) : u;
     i = sample(std::min(v, 0x1.fffffep-1f)).index;
-    weight = total > 0.0 ? spatial_weight(ctx, i) : 0.0;
+    weight = total > 0.0 ? weight_of(i) : 0.0;
   } else {
     const double target = (u - kSpatialPowerShare) / (1.0 - kSpatialPowerShare) * total;
     double sum = 0.0;
     std::size_t last_positive = 0;
     i = lights_.size();
     for (std::size_t k = 0; k < lights_.size() && i == lights_.size(); ++k) {
-      const double w = spatial_weight(ctx, k);
+      const double w = weight_of(k);
       if (!(w > 0.0)) continue;
       sum += w;
       last_positive = k, weight = w;
