@@ -1,6 +1,7 @@
 #include "app/info_command.h"
 
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "app/integrator_options.h"
 #include "candela/default_scene.h"
@@ -216,7 +218,22 @@ nlohmann::json describe(const SceneDescription& d, const Scene& scene) {
   builds.push_back("Embree scene (" + std::to_string(d.shapes.size()) + " shapes)");
   builds.push_back("light sampler over " + std::to_string(scene.lights().size()) + " lights, power-proportional");
   builds.push_back("wavelength distribution " + wl.describe());
-  if (d.camera) builds.push_back("film " + std::to_string(d.camera->width) + "x" + std::to_string(d.camera->height));
+  if (d.camera) {
+    const CameraDescription& c = *d.camera;
+    std::ostringstream text;
+    text << "film " << c.width << "x" << c.height << ", ";
+    if (c.orthographic)
+      text << "orthographic camera, a view " << c.view_height << " m high";
+    else
+      text << "perspective camera, vertical field of view " << c.fov_deg << " degrees";
+    if (c.clip_near > 0.0f || std::isfinite(c.clip_far)) {
+      text << ", clipped to " << c.clip_near << " .. ";
+      if (std::isfinite(c.clip_far)) text << c.clip_far;
+      else text << "infinity";
+      text << " m along the view";
+    }
+    builds.push_back(text.str());
+  }
   else skips.push_back("image (the scene has no camera)");
   if (!scene.has_specular()) skips.push_back("caustic paths: no specular surface");
   if (!scene.has_dispersion()) skips.push_back("wavelength-dependent paths: no dispersive material");

@@ -131,7 +131,14 @@ int main(int argc, char** argv) {
   if (mode == "image" && argc == 5)
     return write_image(argv[2], std::atoi(argv[3]), std::strtoull(argv[4], nullptr, 10));
   if (mode == "compare" && argc == 4) return compare_images(argv[2], argv[3]);
-  if (mode == "checksum" && argc == 3) return checksum_exr(argv[2]);
+  if (mode == "checksum" && argc == 3) {
+    try {
+      return checksum_exr(argv[2]);
+    } catch (const std::exception& e) {  // a missing or unreadable file: say so, no abort
+      std::fprintf(stderr, "candela_profile: %s\n", e.what());
+      return 2;
+    }
+  }
   const int passes = argc > 2 ? std::atoi(argv[2]) : 1;
   const int threads = argc > 3 ? std::atoi(argv[3]) : 1;
   if ((mode == "minimal" || mode == "minimal-replay") && passes >= 1 && threads == 1 && argc <= 4)

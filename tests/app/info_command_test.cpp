@@ -36,5 +36,28 @@ TEST(InfoCommand, ReportsLuminousFluxAndWhatIsBuilt) {
   EXPECT_EQ(test::run_candela("info /nonexistent.json").exit_code, 2);
 }
 
+// The camera as read: its projection, field of view or view height, and clipping planes, in the JSON and in the
+// "builds" line of the film.
+TEST(InfoCommand, ReportsTheCameraProjectionAndClipping) {
+  const fs::path scene = fs::path(testing::TempDir()) / "candela_info_camera.json";
+  std::ofstream(scene) << R"({
+    "camera": {"projection": "orthographic", "view_height": 3.5, "position": [0, 4, 0], "look_at": [0, 0, 0],
+               "up": [0, 0, -1], "near": 1.25, "resolution": [70, 50]},
+    "lights": [{"type": "point", "position": [0, 1, 0], "spectrum": "A", "intensity": 10}]
+  })";
+  const auto r = test::run_candela("info " + scene.string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["camera"]["projection"], "orthographic");
+  EXPECT_EQ(j["camera"]["view_height_m"].get<double>(), 3.5);
+  EXPECT_EQ(j["camera"]["near_m"].get<double>(), 1.25);
+  EXPECT_TRUE(j["camera"]["far_m"].is_null());
+  bool stated = false;
+  for (const auto& b : j["builds"])
+    stated |= b.get<std::string>() ==
+              "film 70x50, orthographic camera, a view 3.5 m high, clipped to 1.25 .. infinity m along the view";
+  EXPECT_TRUE(stated) << j["builds"].dump();
+}
+
 }  // namespace
 }  // namespace candela
