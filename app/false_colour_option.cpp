@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "app/fraction_progress.h"
 #include "app/numeric_option.h"
 #include "app/stop_signals.h"
 #include "imaging/false_colour_range.h"
@@ -104,12 +105,7 @@ void write_false_colour(const FalseColourPlan& plan, const Scene& scene, const S
     RenderControl control;
     control.cancel = cancel;
     const bool tty = isatty(STDERR_FILENO);
-    if (tty)
-      control.progress = [](double done, double seconds) {
-        const double eta = done > 0 ? seconds * (1.0 - done) / done : 0.0;
-        std::fprintf(stderr, "\rilluminance %5.1f %%  %6.1f s elapsed, ETA %6.1f s", 100.0 * done, seconds, eta);
-        std::fflush(stderr);
-      };
+    if (tty) control.progress = fraction_progress("illuminance");
     const IlluminanceImage e = render_illuminance_image(scene, camera, is, control);
     if (tty) std::fprintf(stderr, "\n");
     values = e.lux;

@@ -22,6 +22,7 @@
 #include "imaging/ocio_config.h"
 #include "imaging/png_writer.h"
 #include "app/false_colour_option.h"
+#include "app/fraction_progress.h"
 #include "app/light_selection_option.h"
 #include "app/integrator_options.h"
 #include "app/memory_check.h"
@@ -174,13 +175,7 @@ int run(const RenderOptions& opt, const StopSignals& signals) {
   control.cancel = signals.stop_flag();
   control.time_limit_s = opt.time_s.value_or(0.0);
   const bool tty = isatty(STDERR_FILENO);
-  if (tty) {
-    control.progress = [](double done, double seconds) {
-      const double eta = done > 0 ? seconds * (1.0 - done) / done : 0.0;
-      std::fprintf(stderr, "\rrendering %5.1f %%  %6.1f s elapsed, ETA %6.1f s", 100.0 * done, seconds, eta);
-      std::fflush(stderr);
-    };
-  }
+  if (tty) control.progress = fraction_progress("rendering");
   const RenderStats stats = integrator->render(camera, settings, film, control);
   if (tty) std::fprintf(stderr, "\n");
   if (stats.stopped_early)

@@ -8,6 +8,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "geometry/frame.h"
+#include "materials/hemisphere_sampling.h"
 #include "materials/lambert.h"
 
 namespace candela::bench {
@@ -105,13 +107,12 @@ MinimalRun MinimalPathTracer::render(int max_depth, std::uint64_t seed, std::vec
           rtcOccluded1(scene, &context, &s);
           if (s.tfar >= 0.0f) L += beta * albedo * kInvPi * radiance_ * cos_p * cos_l * area_ / dist2;
         }
-        // A cosine-weighted direction (Malley: a uniform disk point lifted), in a frame around n (Duff et al. 2017).
-        const float r = std::sqrt(rng.uniform()), phi = 2.0f * std::numbers::pi_v<float> * rng.uniform();
-        const float lx = r * std::cos(phi), ly = r * std::sin(phi), lz = std::sqrt(std::max(0.0f, 1.0f - r * r));
-        const float sign = std::copysign(1.0f, n.z), a = -1.0f / (sign + n.z), b = n.x * n.y * a;
-        const glm::vec3 t(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
-        const glm::vec3 bt(b, sign + n.y * n.y * a, -n.y);
-        d = glm::normalize(lx * t + ly * bt + lz * n);
+        // A cosine-weighted direction, with the project's own sampling and frame (the Lambert BSDF's).
+        const float u1 = rng.uniform(), u2 = rng.uniform();
+        const glm::vec3 local = sample_cosine_hemisphere({u1, u2});
+        glm::vec3 t, bt;
+        orthonormal_basis(n, t, bt);
+        d = glm::normalize(local.x * t + local.y * bt + local.z * n);
         o = p;
         beta *= albedo;  // f cos / pdf = albedo
         if (depth + 1 >= 3 && beta < 1.0f) {
