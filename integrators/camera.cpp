@@ -35,7 +35,6 @@ Camera Camera::orthographic(glm::vec3 position, glm::vec3 look_at, glm::vec3 up,
   if (!(std::isfinite(view_height) && view_height > 0.0f))
     throw std::invalid_argument("camera: view_height must be a finite length > 0");
   c.half_height_ = 0.5f * view_height;
-  c.pixel_size_ = view_height / static_cast<float>(height);
   return c;
 }
 

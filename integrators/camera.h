@@ -61,7 +61,7 @@ class Camera {
   int height() const { return height_; }
   const glm::vec3& position() const { return position_; }
   // Orthographic: the width and height of one pixel's footprint in metres (square pixels: view_height / height).
-  float pixel_size() const { return pixel_size_; }
+  float pixel_size() const { return 2.0f * half_height_ / static_cast<float>(height_); }
 
  private:
   Camera(Projection projection, glm::vec3 position, glm::vec3 look_at, glm::vec3 up, int width, int height);
@@ -71,7 +71,6 @@ class Camera {
   // Half the view's height: in metres (orthographic), or at unit distance (perspective: tan(fov / 2)).
   float half_height_ = 0.0f;
   float aspect_;  // width / height
-  float pixel_size_ = 0.0f;  // orthographic
   bool clipped_ = false;
   float near_ = 0.0f, far_ = std::numeric_limits<float>::infinity();
   int width_, height_;

@@ -259,6 +259,7 @@ RenderStats SppmIntegrator::render(const Camera& camera, const RenderSettingsRes
   const std::uint64_t photons = settings_.photons ? settings_.photons : std::max<std::uint64_t>(pixels, 10000);
   // The angle one pixel subtends at the image centre (perspective), or its width (orthographic: parallel rays).
   const bool orthographic = camera.projection() == Projection::orthographic;
+  const float pixel_width = orthographic ? camera.pixel_size() : 0.0f;
   const glm::vec2 centre(0.5f * static_cast<float>(w), 0.5f * static_cast<float>(h));
   const float pixel_angle = std::acos(std::clamp(
       glm::dot(camera.generate_ray(centre).direction, camera.generate_ray(centre + glm::vec2(1.0f, 0.0f)).direction),
@@ -293,7 +294,7 @@ RenderStats SppmIntegrator::render(const Camera& camera, const RenderSettingsRes
         s.visible = -1;
         points.radii[p] = 0.0f;
         if (t.found) {
-          const float radius = orthographic ? settings_.initial_radius_pixels * camera.pixel_size() * scale
+          const float radius = orthographic ? settings_.initial_radius_pixels * pixel_width * scale
                                             : settings_.initial_radius_pixels * pixel_angle * t.distance * scale;
           if (radius > 0.0f) {
             s.visible = static_cast<std::int32_t>(p);
